@@ -1,0 +1,14 @@
+//! One module per subcommand; `run` dispatches.
+
+mod orders;
+
+use std::process::ExitCode;
+
+use crate::cli::{Cli, Command};
+
+/// Runs the parsed command line.
+pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
+    match cli.command {
+        Command::Orders(args) => orders::run(&args),
+    }
+}

@@ -1,0 +1,31 @@
+#![doc = include_str!("../README.md")]
+
+pub mod bearing;
+mod error;
+pub mod io;
+pub mod model;
+pub mod report;
+pub mod signal;
+pub mod solver;
+pub mod speed;
+pub mod synth;
+pub mod tracker;
+
+pub use error::Error;
+
+/// One-line description of a TOML parse error: `line L, column C: message`.
+///
+/// `toml`'s own `Display` draws a multi-line snippet; a command-line tool
+/// should print one line that still names where and what.
+pub fn toml_error_message(text: &str, err: &toml::de::Error) -> String {
+    let message = err.message().trim().replace('\n', " ");
+    match err.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            format!("line {line}, column {column}: {message}")
+        }
+        None => message,
+    }
+}

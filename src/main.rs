@@ -1,0 +1,20 @@
+//! `axlebox`: the command-line front end. Each subcommand lives in
+//! `commands/`; argument definitions in `cli.rs`.
+
+mod cli;
+mod commands;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    let cli = cli::Cli::parse();
+    match commands::run(cli) {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("axlebox: {}", err.to_string().replace('\n', " "));
+            ExitCode::from(err.exit_code())
+        }
+    }
+}

@@ -1,0 +1,5 @@
+//! Time integrators for the equations of motion.
+
+mod system;
+
+pub use system::OdeSystem;

@@ -1,0 +1,12 @@
+/// A first-order ODE system dy/dt = f(t, y) of fixed dimension `N`.
+///
+/// The dimension is a const generic so states live on the stack and the
+/// integrators' stage arithmetic unrolls; the 12-DOF bearing model is
+/// `OdeSystem<24>`.
+pub trait OdeSystem<const N: usize> {
+    /// Writes dy/dt at (`t_s`, `y`) into `dydt`.
+    ///
+    /// This is the integrators' inner loop: implementations must not allocate
+    /// and should do no per-call setup.
+    fn rhs(&self, t_s: f64, y: &[f64; N], dydt: &mut [f64; N]);
+}

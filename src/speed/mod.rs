@@ -1,0 +1,82 @@
+//! Shaft speed profiles: speed, acceleration and the exact shaft angle at any
+//! time.
+//!
+//! The paper advances the roller angle by an Euler rule over solver steps
+//! ("angle iteration", Sec. 2.3); here every profile integrates its own speed
+//! in closed form, so the angle never depends on the integrator's step.
+
+mod eq25;
+mod error;
+mod polynomial;
+mod sinusoid;
+mod spec;
+mod tabulated;
+
+pub use eq25::{Eq25, Eq25Variant};
+pub use error::SpeedError;
+pub use polynomial::Polynomial;
+pub use sinusoid::Sinusoid;
+pub use spec::SpeedSpec;
+pub use tabulated::Tabulated;
+
+/// rad/s per rev/min.
+pub const RAD_S_PER_RPM: f64 = std::f64::consts::TAU / 60.0;
+
+/// Shaft kinematics at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShaftState {
+    /// Shaft angular speed ω0, rad/s.
+    pub speed_rad_s: f64,
+    /// Shaft angular acceleration dω0/dt, rad/s².
+    pub accel_rad_s2: f64,
+    /// Shaft angle φ = ∫₀ᵗ ω0 dτ, rad (zero at t = 0).
+    pub angle_rad: f64,
+}
+
+/// A speed profile the simulator and the analysis can evaluate anywhere.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SpeedProfile {
+    /// Constant speed, rpm.
+    Constant { speed_rpm: f64 },
+    /// The paper's Eq. 25 (rpm), literal or continuous.
+    Eq25(Eq25),
+    /// Polynomial in t (rpm, t in s), e.g. the quartics of Sec. 4.2.
+    Polynomial(Polynomial),
+    /// Monotone cubic through tabulated `time_s,speed_rpm`.
+    Tabulated(Tabulated),
+    /// Sinusoidal oscillation about a mean.
+    Sinusoid(Sinusoid),
+}
+
+impl SpeedProfile {
+    /// Speed, acceleration and angle at `t_s` (seconds from the start).
+    #[inline]
+    pub fn state(&self, t_s: f64) -> ShaftState {
+        let (rpm, rpm_per_s, rpm_s) = match self {
+            SpeedProfile::Constant { speed_rpm } => (*speed_rpm, 0.0, speed_rpm * t_s),
+            SpeedProfile::Eq25(p) => p.eval(t_s),
+            SpeedProfile::Polynomial(p) => p.eval(t_s),
+            SpeedProfile::Tabulated(p) => p.eval(t_s),
+            SpeedProfile::Sinusoid(p) => p.eval(t_s),
+        };
+        ShaftState {
+            speed_rad_s: rpm * RAD_S_PER_RPM,
+            accel_rad_s2: rpm_per_s * RAD_S_PER_RPM,
+            // rpm·s is revolutions·60; the factor is the same.
+            angle_rad: rpm_s * RAD_S_PER_RPM,
+        }
+    }
+
+    /// Shaft speed at `t_s`, rpm.
+    pub fn speed_rpm(&self, t_s: f64) -> f64 {
+        self.state(t_s).speed_rad_s / RAD_S_PER_RPM
+    }
+
+    /// Revolutions turned between 0 and `t_s`.
+    pub fn revolutions(&self, t_s: f64) -> f64 {
+        self.state(t_s).angle_rad / std::f64::consts::TAU
+    }
+}
+
+#[cfg(test)]
+mod tests;

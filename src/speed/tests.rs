@@ -1,0 +1,205 @@
+use super::*;
+use approx::assert_relative_eq;
+use std::io::Write;
+
+/// Composite Simpson's rule with this many panels integrates the smooth
+/// pieces of every profile to ~1e-12 relative; the angle closed forms must
+/// agree with it to this tolerance.
+const QUADRATURE_PANELS: usize = 20_000;
+const ANGLE_REL_TOL: f64 = 1e-9;
+
+fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let n = QUADRATURE_PANELS;
+    let h = (b - a) / n as f64;
+    let mut s = f(a) + f(b);
+    for i in 1..n {
+        let w = if i % 2 == 1 { 4.0 } else { 2.0 };
+        s += w * f(a + h * i as f64);
+    }
+    s * h / 3.0
+}
+
+/// Checks angle(b) − angle(a) against quadrature of the speed, piece by piece
+/// (quadrature across the Eq. 25 jump would not converge).
+fn check_angle(p: &SpeedProfile, pieces: &[f64]) {
+    for w in pieces.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        // Profiles are right-continuous at their breakpoints: start each
+        // piece just inside it so quadrature sees only the smooth part.
+        let a = a + 1e-12;
+        let exact = p.state(b).angle_rad - p.state(a).angle_rad;
+        let quad = simpson(|t| p.state(t).speed_rad_s, a, b);
+        assert_relative_eq!(exact, quad, max_relative = ANGLE_REL_TOL, epsilon = 1e-12);
+    }
+}
+
+/// Central difference of the speed against the analytic acceleration.
+fn check_accel(p: &SpeedProfile, times: &[f64]) {
+    let h = 1e-6;
+    for &t in times {
+        let fd = (p.state(t + h).speed_rad_s - p.state(t - h).speed_rad_s) / (2.0 * h);
+        assert_relative_eq!(
+            p.state(t).accel_rad_s2,
+            fd,
+            max_relative = 1e-6,
+            epsilon = 1e-6
+        );
+    }
+}
+
+#[test]
+fn eq25_literal_values_angle_and_jump() {
+    let p = SpeedSpec::Eq25.build(7.5).unwrap();
+    assert_eq!(p.speed_rpm(0.1), 0.0);
+    assert_relative_eq!(p.speed_rpm(1.0), 640.0, max_relative = 1e-12);
+    assert_relative_eq!(p.speed_rpm(3.0), 2000.0, max_relative = 1e-12); // sin(π/2)
+    assert_relative_eq!(p.speed_rpm(5.0), 2000.0, max_relative = 1e-12); // sin(2.5π) = 1
+    assert_relative_eq!(p.speed_rpm(5.0 + 1e-9), 1600.0, max_relative = 1e-6); // the jump
+    assert!(p.speed_rpm(7.5).abs() < 1e-9);
+    check_angle(&p, &[0.0, 0.2, 2.5, 5.0, 7.5, 8.0]);
+    check_accel(&p, &[1.0, 3.3, 4.1, 6.0]);
+    // NOTES.md: about 135 revolutions in the rpm reading.
+    assert_relative_eq!(
+        p.revolutions(7.5),
+        (1987.2 + 4000.0 + 400.0 / std::f64::consts::PI + 2000.0) / 60.0,
+        max_relative = 1e-12
+    );
+}
+
+#[test]
+fn eq25_continuous_has_no_jump() {
+    let p = SpeedSpec::Eq25Continuous.build(7.5).unwrap();
+    assert_relative_eq!(p.speed_rpm(5.0), 1600.0, max_relative = 1e-9);
+    assert_relative_eq!(p.speed_rpm(5.0 + 1e-9), 1600.0, max_relative = 1e-6);
+    check_angle(&p, &[0.0, 0.2, 2.5, 5.0, 7.5]);
+}
+
+#[test]
+fn paper_quartics_are_accepted_and_integrate_exactly() {
+    for spec in [
+        SpeedSpec::paper_outer_quartic(),
+        SpeedSpec::paper_inner_quartic(),
+    ] {
+        let p = spec.build(60.0).unwrap();
+        // The printed constant term is a tiny negative: clamped to standstill.
+        assert_eq!(p.speed_rpm(0.0), 0.0);
+        let peak = (0..600)
+            .map(|i| p.speed_rpm(i as f64 * 0.1))
+            .fold(0.0, f64::max);
+        assert!((1500.0..2000.0).contains(&peak), "peak {peak}");
+        check_angle(&p, &[0.0, 1e-5, 10.0, 30.0, 60.0]);
+        check_accel(&p, &[5.0, 30.0, 55.0]);
+    }
+}
+
+#[test]
+fn polynomial_that_truly_reverses_is_refused_naming_the_time() {
+    let spec = SpeedSpec::parse("poly:-10,100").unwrap(); // 100 − 10 t: negative after 10 s
+    let err = spec.build(20.0).unwrap_err().to_string();
+    assert!(err.contains("negative") && err.contains("t = 20"), "{err}");
+    assert!(spec.build(9.0).is_ok());
+}
+
+#[test]
+fn sinusoid_angle_and_rules() {
+    let p = SpeedSpec::parse("sine:1200,300,0.5,30")
+        .unwrap()
+        .build(10.0)
+        .unwrap();
+    check_angle(&p, &[0.0, 3.0, 10.0]);
+    check_accel(&p, &[0.3, 2.0, 7.7]);
+    assert!(SpeedSpec::parse("sine:100,200,1")
+        .unwrap()
+        .build(1.0)
+        .is_err());
+}
+
+#[test]
+fn table_interpolates_monotonically_and_exactly_on_lines() {
+    // Linear data: PCHIP reproduces it, angle is the trapezoid exactly.
+    let t = Tabulated::new(vec![0.0, 1.0, 2.0, 4.0], vec![0.0, 100.0, 200.0, 400.0]).unwrap();
+    let p = SpeedProfile::Tabulated(t);
+    assert_relative_eq!(p.speed_rpm(3.0), 300.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        p.state(4.0).angle_rad,
+        800.0 * RAD_S_PER_RPM,
+        max_relative = 1e-12
+    );
+    // Rise-hold-fall data: no overshoot above the plateau, none below zero.
+    let t = Tabulated::new(
+        vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
+        vec![0.0, 1000.0, 1000.0, 1000.0, 0.0, 0.0],
+    )
+    .unwrap();
+    let p = SpeedProfile::Tabulated(t);
+    for i in 0..=500 {
+        let w = p.speed_rpm(i as f64 * 0.01);
+        assert!((0.0..=1000.0 + 1e-9).contains(&w), "overshoot {w}");
+    }
+    check_angle(&p, &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+}
+
+fn csv_file(text: &str) -> tempfile::NamedTempFile {
+    let mut f = tempfile::Builder::new().suffix(".csv").tempfile().unwrap();
+    f.write_all(text.as_bytes()).unwrap();
+    f
+}
+
+#[test]
+fn table_csv_errors_name_the_line() {
+    let cases = [
+        ("time_s,speed_rpm\n0,10\n1,-5\n", "line 3"),
+        ("time_s,speed_rpm\n0,10\n0,20\n", "line 3"),
+        ("time_s,speed_rpm\n0,10\n1,NaN\n", "line 3"),
+        ("time_s,speed_rpm\n0,10\n1,abc\n", "line 3"),
+        ("time,speed\n0,10\n1,20\n", "time_s"),
+        ("time_s,speed_rpm\n0,10\n", "two"),
+    ];
+    for (text, needle) in cases {
+        let f = csv_file(text);
+        let err = SpeedSpec::Table {
+            path: f.path().into(),
+        }
+        .build(1.0)
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains(needle), "{text:?}: {err}");
+    }
+}
+
+#[test]
+fn table_csv_reads_the_shared_rpm_alias() {
+    let f = csv_file("time_s,rpm\n0.5,100\n1.5,300\n2.5,200\n");
+    let p = SpeedSpec::Table {
+        path: f.path().into(),
+    }
+    .build(3.0)
+    .unwrap();
+    assert_relative_eq!(p.speed_rpm(1.5), 300.0, max_relative = 1e-12);
+    assert_relative_eq!(p.speed_rpm(0.0), 100.0, max_relative = 1e-12);
+}
+
+#[test]
+fn spec_text_round_trips_through_toml() {
+    for text in [
+        "eq25",
+        "eq25-continuous",
+        "const:1500",
+        "poly:1,2,3",
+        "sine:1000,100,2",
+    ] {
+        let spec = SpeedSpec::parse(text).unwrap();
+        #[derive(serde::Serialize, serde::Deserialize)]
+        struct Wrap {
+            speed: SpeedSpec,
+        }
+        let toml_text = toml::to_string(&Wrap {
+            speed: spec.clone(),
+        })
+        .unwrap();
+        let back: Wrap = toml::from_str(&toml_text).unwrap();
+        assert_eq!(back.speed, spec, "{toml_text}");
+    }
+    assert!(SpeedSpec::parse("warp:9").is_err());
+    assert!(SpeedSpec::parse("const:-1").unwrap().build(1.0).is_err());
+}
