@@ -80,3 +80,34 @@ impl SpeedProfile {
 
 #[cfg(test)]
 mod tests;
+
+/// Bisection halvings for [`SpeedProfile::time_at_angle`]: 60 take any
+/// bracket of a record's length below f64 time resolution.
+const ANGLE_INVERSION_HALVINGS: usize = 60;
+
+impl SpeedProfile {
+    /// The first time in `[t_from_s, t_to_s]` at which the shaft angle reaches
+    /// `angle_rad`, or `None` if it does not within the span.
+    ///
+    /// The angle is non-decreasing (speeds are never negative), so bisection
+    /// always converges; where the shaft stands still the earliest time is
+    /// returned.
+    pub fn time_at_angle(&self, angle_rad: f64, t_from_s: f64, t_to_s: f64) -> Option<f64> {
+        let (mut lo, mut hi) = (t_from_s, t_to_s);
+        if self.state(hi).angle_rad < angle_rad {
+            return None;
+        }
+        if self.state(lo).angle_rad >= angle_rad {
+            return Some(lo);
+        }
+        for _ in 0..ANGLE_INVERSION_HALVINGS {
+            let mid = 0.5 * (lo + hi);
+            if self.state(mid).angle_rad < angle_rad {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(hi)
+    }
+}
