@@ -4,6 +4,7 @@ pub mod bearing;
 mod error;
 pub mod io;
 pub mod model;
+pub mod reference;
 pub mod report;
 pub mod signal;
 pub mod solver;
