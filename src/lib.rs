@@ -1,12 +1,14 @@
 #![doc = include_str!("../README.md")]
 
 pub mod bearing;
+pub mod case;
 mod error;
 pub mod io;
 pub mod model;
 pub mod reference;
 pub mod report;
 pub mod signal;
+pub mod simulation;
 pub mod solver;
 pub mod speed;
 pub mod synth;

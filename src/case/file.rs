@@ -1,0 +1,197 @@
+//! The case file format and its loader.
+
+use std::path::{Path, PathBuf};
+
+use super::{Check, CaseError};
+use crate::simulation::{SimulationSpec, VariantName};
+
+/// Where the analysis takes the shaft speed from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpeedSource {
+    /// The simulated (true) speed profile.
+    True,
+    /// Estimated from the vibration alone (tacholess tracker).
+    Estimated,
+}
+
+/// Order-spectrum method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpectrumMethod {
+    /// Envelope resampled on a uniform shaft-angle grid, then FFT.
+    ComputedOrderTracking,
+    /// Angle–time (order–frequency) map integrated over the band, Eqs. 20–21.
+    AngleTime,
+}
+
+/// A simulated channel to analyse.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AnalysedChannel {
+    /// Right bearing, outer ring, vertical acceleration.
+    RightOuterY,
+    /// Right bearing, outer ring, horizontal acceleration.
+    RightOuterX,
+    /// Right bearing, unit resonator acceleration.
+    RightResonator,
+    /// Left bearing, outer ring, vertical acceleration.
+    LeftOuterY,
+}
+
+/// What to do after the first analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Refit {
+    /// Nothing.
+    None,
+    /// The paper's loop (Sec. 4.2): fit a polynomial to the estimated speed,
+    /// re-simulate with it, and check the orders again.
+    ResimulateWithFit,
+}
+
+/// The `[analysis]` table.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AnalysisSpec {
+    /// Channel analysed (default: right outer ring, vertical).
+    #[serde(default = "default_channel")]
+    pub channel: AnalysedChannel,
+    /// Speed source.
+    pub speed: SpeedSource,
+    /// Spectrum method (default computed order tracking).
+    #[serde(default = "default_method")]
+    pub method: SpectrumMethod,
+    /// Fixed demodulation band, Hz (default: chosen by the kurtogram).
+    #[serde(default)]
+    pub band_hz: Option<[f64; 2]>,
+    /// Degree of the polynomial fitted to an estimated speed (the paper: 4).
+    #[serde(default)]
+    pub fit_degree: Option<usize>,
+    /// The paper's re-simulation loop.
+    #[serde(default = "default_refit")]
+    pub refit: Refit,
+}
+
+fn default_channel() -> AnalysedChannel {
+    AnalysedChannel::RightOuterY
+}
+fn default_method() -> SpectrumMethod {
+    SpectrumMethod::ComputedOrderTracking
+}
+fn default_refit() -> Refit {
+    Refit::None
+}
+
+/// The optional `[sweep]` table: one run per variant × fault size.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// Model variants to run (default: the `[simulation]` variant).
+    #[serde(default)]
+    pub variants: Vec<VariantName>,
+    /// Fault widths L0, mm (default: the `[simulation]` size).
+    #[serde(default)]
+    pub fault_sizes_mm: Vec<f64>,
+}
+
+/// A case file.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    /// Identifier; must equal the file name without `.toml`.
+    pub id: String,
+    /// One-line title.
+    pub title: String,
+    /// Paper section and figure replicated, e.g. "Sec. 3.3, Fig. 8".
+    pub paper: String,
+    /// What the reader should know (shown in the report).
+    #[serde(default)]
+    pub notes: Option<String>,
+    /// The base simulation.
+    pub simulation: SimulationSpec,
+    /// Variants and sizes to run.
+    #[serde(default)]
+    pub sweep: SweepSpec,
+    /// How to analyse each run.
+    pub analysis: AnalysisSpec,
+    /// What to verify.
+    #[serde(default, rename = "checks")]
+    pub checks: Vec<Check>,
+    /// Where the file was read from.
+    #[serde(skip)]
+    pub path: PathBuf,
+}
+
+impl Case {
+    /// The (variant, fault size in mm) of every run, in a fixed order.
+    pub fn runs(&self) -> Vec<(VariantName, f64)> {
+        let variants = if self.sweep.variants.is_empty() {
+            vec![self.simulation.variant]
+        } else {
+            self.sweep.variants.clone()
+        };
+        let sizes = if self.sweep.fault_sizes_mm.is_empty() {
+            vec![self.simulation.fault_size_mm]
+        } else {
+            self.sweep.fault_sizes_mm.clone()
+        };
+        variants
+            .iter()
+            .flat_map(|&v| sizes.iter().map(move |&s| (v, s)))
+            .collect()
+    }
+}
+
+/// Reads, parses and checks a case file.
+pub fn load_case(path: &Path) -> Result<Case, CaseError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut case: Case = toml::from_str(&text).map_err(|e| CaseError::Parse {
+        path: path.to_path_buf(),
+        message: crate::toml_error_message(&text, &e),
+    })?;
+    case.path = path.to_path_buf();
+    let invalid = |key: &str, rule: String| CaseError::Invalid {
+        path: path.to_path_buf(),
+        key: key.to_string(),
+        rule,
+    };
+    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+    if case.id != stem {
+        return Err(invalid("id", format!("is `{}` but the file is `{stem}.toml`", case.id)));
+    }
+    if case.sweep.fault_sizes_mm.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+        return Err(invalid("sweep.fault_sizes_mm", "must all be positive".into()));
+    }
+    for check in &case.checks {
+        let (variant, bound) = match check {
+            Check::Order { variant, k, bound, .. } => {
+                if !(1..=3).contains(k) {
+                    return Err(invalid("checks.k", format!("is {k}; must be 1, 2 or 3")));
+                }
+                (*variant, Some(*bound))
+            }
+            Check::SpeedEstimate { variant, bound, .. } | Check::SpeedFit { variant, bound, .. } => {
+                (*variant, Some(*bound))
+            }
+            Check::BeatsControl { variant, .. }
+            | Check::AboveOther { variant, .. }
+            | Check::GrowsWithSize { variant, .. } => (*variant, None),
+        };
+        if let Some(b) = bound {
+            if !(b.is_finite() && b > 0.0) {
+                return Err(invalid("checks.bound", format!("is {b}; must be positive")));
+            }
+        }
+        if !case.runs().iter().any(|(v, _)| *v == variant) {
+            return Err(invalid(
+                "checks.variant",
+                format!("{variant:?} is not among the case's variants"),
+            ));
+        }
+    }
+    Ok(case)
+}

@@ -1,0 +1,15 @@
+//! Case files: one paper experiment each (`cases/*.toml`).
+//!
+//! A case says which paper section and figure it replicates, what to simulate
+//! (one run per model variant and fault size), how to analyse it, and what to
+//! check. Checks are of two kinds: **gated** (a bound that must hold; a failure
+//! fails `replicate`) and **claim** (a statement of the paper, reported as
+//! reproduced or not with the evidence, never gating).
+
+mod check;
+mod error;
+mod file;
+
+pub use check::{Check, CheckKind, Family, Metric};
+pub use error::CaseError;
+pub use file::{load_case, AnalysisSpec, Case, SpeedSource, SweepSpec};
