@@ -10,6 +10,12 @@ pub enum Error {
     /// Speed profile.
     #[error(transparent)]
     Speed(#[from] crate::speed::SpeedError),
+    /// Reading a recording.
+    #[error(transparent)]
+    Recording(#[from] crate::io::RecordingError),
+    /// Writing an output through `io`'s atomic writers.
+    #[error(transparent)]
+    Output(#[from] crate::io::WriteError),
     /// Writing an output file.
     #[error("{path}: cannot write: {source}")]
     Write {
