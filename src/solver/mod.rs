@@ -1,5 +1,37 @@
 //! Time integrators for the equations of motion.
+//!
+//! Two methods, chosen by [`Method`]: classic fixed-step RK4 (the paper's
+//! reading: 512 kHz, one step per output sample) and adaptive
+//! Dormand–Prince 5(4) with dense output. [`integrate_sampled`] runs either
+//! and delivers the state and its derivative at a uniform output rate that
+//! is independent of the internal step.
+//!
+//! Everything is generic over the system and its const dimension: states
+//! are stack arrays, the loop allocates nothing and the right-hand side is
+//! called by static dispatch.
+//!
+//! # References
+//! - E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential
+//!   Equations I: Nonstiff Problems*, 2nd ed., Springer 1993.
+//! - J. R. Dormand, P. J. Prince, "A family of embedded Runge–Kutta
+//!   formulae", *J. Comput. Appl. Math.* 6 (1980) 19–26.
+//! - L. F. Shampine, "Some practical Runge–Kutta formulas", *Math. Comp.* 46
+//!   (1986) 135–150.
 
+mod dense;
+mod dopri5;
+mod error;
+mod method;
+mod rk4;
+mod sampled;
 mod system;
 
+pub use dense::{hermite_cubic, Dopri5Dense};
+pub use dopri5::{dopri5_step, Dopri5Step};
+pub use error::SolverError;
+pub use method::{
+    Atol, Method, DEFAULT_RK4_STEP_S, DEFAULT_RUNAWAY_BOUND, MIN_RTOL, PAPER_SIMULATION_RATE_HZ,
+};
+pub use rk4::rk4_step;
+pub use sampled::{integrate_sampled, Sample, Stats};
 pub use system::OdeSystem;

@@ -1,0 +1,332 @@
+//! The sampled driver: integrate and hand the state to a sink at a uniform
+//! output rate, independent of the internal step.
+
+use super::dopri5::Dopri5Stepper;
+use super::method::{check_dopri, check_rk4_step, check_runaway, Method};
+use super::rk4::Rk4Stepper;
+use super::{OdeSystem, SolverError};
+
+/// Largest distance, as a fraction of the step, by which a step end is moved
+/// onto a sample time. Sample times t₀ + k/fs and RK4 nodes t₀ + j·h that
+/// coincide in exact arithmetic differ by a few ulps in floating point;
+/// moving the step end by ≤ 1 ppm of a step makes them identical, so the
+/// sample reuses the step's end state and derivative, at no cost in accuracy.
+pub(crate) const SNAP_FRACTION: f64 = 1e-6;
+
+/// One output sample.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a, const N: usize> {
+    /// Sample index k (0-based).
+    pub index: usize,
+    /// Sample time t₀ + k/fs, s.
+    pub t_s: f64,
+    /// State at `t_s`.
+    pub y: &'a [f64; N],
+    /// Right-hand side f(`t_s`, `y`), evaluated at this very state.
+    pub dydt: &'a [f64; N],
+}
+
+/// What an integration cost.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Stats {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected trial steps (error too large or a non-finite trial state).
+    pub rejected: u64,
+    /// Right-hand-side evaluations, all included (steps, rejected trials,
+    /// the initial-step estimate and per-sample derivatives).
+    pub rhs_evals: u64,
+    /// Shortest accepted step, s (0 when no step was taken).
+    pub min_step_s: f64,
+    /// Longest accepted step, s (0 when no step was taken).
+    pub max_step_s: f64,
+    /// Mean accepted step, s (0 when no step was taken).
+    pub mean_step_s: f64,
+}
+
+/// Running totals behind [`Stats`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Tally {
+    steps: u64,
+    rejected: u64,
+    rhs_evals: u64,
+    min_step_s: f64,
+    max_step_s: f64,
+    span_s: f64,
+}
+
+impl Tally {
+    fn new() -> Self {
+        Tally {
+            steps: 0,
+            rejected: 0,
+            rhs_evals: 0,
+            min_step_s: f64::INFINITY,
+            max_step_s: 0.0,
+            span_s: 0.0,
+        }
+    }
+
+    /// An accepted step of length `h_s` that cost `evals` evaluations.
+    #[inline]
+    pub(crate) fn accept(&mut self, h_s: f64, evals: u64) {
+        self.steps += 1;
+        self.rhs_evals += evals;
+        self.min_step_s = self.min_step_s.min(h_s);
+        self.max_step_s = self.max_step_s.max(h_s);
+        self.span_s += h_s;
+    }
+
+    /// A rejected trial that cost `evals` evaluations.
+    #[inline]
+    pub(crate) fn reject(&mut self, evals: u64) {
+        self.rejected += 1;
+        self.rhs_evals += evals;
+    }
+
+    /// Evaluations outside any step.
+    #[inline]
+    pub(crate) fn evals(&mut self, evals: u64) {
+        self.rhs_evals += evals;
+    }
+
+    fn stats(&self) -> Stats {
+        let any = self.steps > 0;
+        Stats {
+            steps: self.steps,
+            rejected: self.rejected,
+            rhs_evals: self.rhs_evals,
+            min_step_s: if any { self.min_step_s } else { 0.0 },
+            max_step_s: self.max_step_s,
+            mean_step_s: if any {
+                self.span_s / self.steps as f64
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+/// The output times t₀ + k/fs, k = 0..n.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Grid {
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
+    t_last_s: f64,
+}
+
+impl Grid {
+    fn new<E>(t0_s: f64, fs_hz: f64, n_samples: usize) -> Result<Self, SolverError<E>> {
+        if !t0_s.is_finite() {
+            return Err(SolverError::invalid(
+                "t0_s",
+                format!("must be finite (got {t0_s})"),
+            ));
+        }
+        if !(fs_hz > 0.0 && fs_hz.is_finite()) {
+            return Err(SolverError::invalid(
+                "fs_hz",
+                format!("must be positive and finite (got {fs_hz} Hz)"),
+            ));
+        }
+        let grid = Grid {
+            t0_s,
+            fs_hz,
+            n_samples,
+            t_last_s: t0_s,
+        };
+        Ok(Grid {
+            t_last_s: grid.time(n_samples.saturating_sub(1)),
+            ..grid
+        })
+    }
+
+    /// Sample time k, computed afresh (never accumulated).
+    #[inline]
+    pub(crate) fn time(&self, k: usize) -> f64 {
+        self.t0_s + k as f64 / self.fs_hz
+    }
+
+    /// The end of a step from `t_a` that would end at `t_b`: the last sample
+    /// time if `t_b` is within `stretch`·h of it or beyond it, else the
+    /// nearest sample time if within [`SNAP_FRACTION`]·h, else `t_b`.
+    #[inline]
+    pub(crate) fn step_end(&self, t_a: f64, t_b: f64, stretch: f64) -> f64 {
+        let h = t_b - t_a;
+        if t_b + stretch * h >= self.t_last_s {
+            return self.t_last_s;
+        }
+        let k = ((t_b - self.t0_s) * self.fs_hz).round();
+        if k >= 0.0 && (k as usize) < self.n_samples {
+            let t_k = self.time(k as usize);
+            if t_k > t_a && (t_k - t_b).abs() <= SNAP_FRACTION * h {
+                return t_k;
+            }
+        }
+        t_b
+    }
+}
+
+/// An integrator seen step by step: the current accepted step [t_a, t_b],
+/// its end values and an interpolant inside it.
+pub(crate) trait Stepper<const N: usize> {
+    /// Takes one accepted step from the current end, its end placed by `grid`.
+    fn advance<S: OdeSystem<N>, E>(
+        &mut self,
+        system: &S,
+        grid: &Grid,
+        tally: &mut Tally,
+    ) -> Result<(), SolverError<E>>;
+    /// End time of the current step, s.
+    fn t_b(&self) -> f64;
+    /// State and derivative at the end of the current step.
+    fn end(&self) -> (&[f64; N], &[f64; N]);
+    /// State at `t_s` inside the current step.
+    fn interpolate(&mut self, t_s: f64, out: &mut [f64; N]);
+}
+
+/// Fails with [`SolverError::Diverged`] if a component of `y` is non-finite
+/// or beyond ±`bound`.
+#[inline]
+pub(crate) fn check_state<const N: usize, E>(
+    t_s: f64,
+    y: &[f64; N],
+    bound: f64,
+) -> Result<(), SolverError<E>> {
+    // One branch-free pass in the common case; NaN fails `<=`.
+    let all_ok = y.iter().fold(true, |ok, v| ok & (v.abs() <= bound));
+    if all_ok {
+        return Ok(());
+    }
+    let (component, value) = y
+        .iter()
+        .copied()
+        .enumerate()
+        .find(|(_, v)| !(v.abs() <= bound))
+        .unwrap_or((0, f64::NAN));
+    Err(SolverError::Diverged {
+        time_s: t_s,
+        component,
+        value,
+    })
+}
+
+/// Integrates `system` from (`t0_s`, `y0`) and calls `on_sample` at the
+/// `n_samples` times t₀ + k/`fs_hz`, k = 0, 1, …, n − 1.
+///
+/// The internal step is independent of the output rate. Between step ends
+/// the state comes from the method's interpolant (cubic Hermite for RK4,
+/// the 4th-order continuous extension for Dormand–Prince) and `dydt` is the
+/// right-hand side evaluated at that interpolated state; at a step end the
+/// step's own state and end derivative (the next step's k₁) are reused. No
+/// step ends after the last sample time, so `rhs` is never called beyond it.
+/// The hot loop is allocation-free and statically dispatched.
+///
+/// # Errors
+/// [`SolverError::Invalid`] for bad parameters, [`SolverError::Diverged`]
+/// when a state goes non-finite or beyond the runaway bound,
+/// [`SolverError::StepUnderflow`] when Dormand–Prince cannot meet its
+/// tolerance, and [`SolverError::Sink`] with the sink's own error.
+///
+/// # References
+/// - E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential
+///   Equations I*, 2nd ed., Springer 1993, Sec. II.6 (dense output).
+pub fn integrate_sampled<S, const N: usize, F, E>(
+    system: &S,
+    method: &Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
+    on_sample: F,
+) -> Result<Stats, SolverError<E>>
+where
+    S: OdeSystem<N>,
+    F: FnMut(Sample<'_, N>) -> Result<(), E>,
+{
+    let grid = Grid::new(t0_s, fs_hz, n_samples)?;
+    let bound = check_runaway(method.runaway_bound())?;
+    let mut tally = Tally::new();
+    if n_samples == 0 {
+        return Ok(tally.stats());
+    }
+    check_state(t0_s, &y0, bound)?;
+    let mut f0 = [0.0; N];
+    system.rhs(t0_s, &y0, &mut f0);
+    tally.evals(1);
+    match method {
+        Method::Rk4 { step_s, .. } => {
+            let step_s = check_rk4_step(*step_s)?;
+            let stepper = Rk4Stepper::new(step_s, bound, t0_s, &y0, &f0);
+            drive(system, stepper, &grid, &mut tally, on_sample)?;
+        }
+        Method::DormandPrince {
+            rtol,
+            atol,
+            max_step_s,
+            initial_step_s,
+            min_step_s,
+            ..
+        } => {
+            let params = check_dopri(*rtol, atol, *max_step_s, *initial_step_s, *min_step_s)?;
+            let stepper = Dopri5Stepper::new(system, params, bound, t0_s, &y0, &f0, &mut tally);
+            drive(system, stepper, &grid, &mut tally, on_sample)?;
+        }
+    }
+    Ok(tally.stats())
+}
+
+/// The sample loop shared by every method (monomorphised per method).
+fn drive<S, const N: usize, T, F, E>(
+    system: &S,
+    mut stepper: T,
+    grid: &Grid,
+    tally: &mut Tally,
+    mut on_sample: F,
+) -> Result<(), SolverError<E>>
+where
+    S: OdeSystem<N>,
+    T: Stepper<N>,
+    F: FnMut(Sample<'_, N>) -> Result<(), E>,
+{
+    let mut y = [0.0; N];
+    let mut dydt = [0.0; N];
+    let mut k = 0;
+    // Before the first step the stepper's "current step" is the point t₀,
+    // so sample 0 takes the reuse branch.
+    loop {
+        let t_b = stepper.t_b();
+        while k < grid.n_samples {
+            let t_s = grid.time(k);
+            if t_s > t_b {
+                break;
+            }
+            let sample = if t_s == t_b {
+                let (y_b, f_b) = stepper.end();
+                Sample {
+                    index: k,
+                    t_s,
+                    y: y_b,
+                    dydt: f_b,
+                }
+            } else {
+                stepper.interpolate(t_s, &mut y);
+                system.rhs(t_s, &y, &mut dydt);
+                tally.evals(1);
+                Sample {
+                    index: k,
+                    t_s,
+                    y: &y,
+                    dydt: &dydt,
+                }
+            };
+            on_sample(sample).map_err(SolverError::Sink)?;
+            k += 1;
+        }
+        if k == grid.n_samples {
+            return Ok(());
+        }
+        stepper.advance(system, grid, tally)?;
+    }
+}
