@@ -66,12 +66,12 @@ pub enum RecordingError {
         rule: String,
     },
     /// The `time_s` column is not uniformly spaced.
-    #[error("{path}: line {line}: time step {step_s} s deviates from the mean step {mean_step_s} s by more than {tolerance_percent} %: time_s must be uniformly sampled")]
+    #[error("{path}: line {line}: time step {step_s} s deviates from the median step {median_step_s} s by more than {tolerance_percent} %: time_s must be uniformly sampled")]
     NonUniformTime {
         path: PathBuf,
         line: usize,
         step_s: f64,
-        mean_step_s: f64,
+        median_step_s: f64,
         tolerance_percent: f64,
     },
     /// No sample rate could be found.

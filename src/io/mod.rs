@@ -1,15 +1,26 @@
 //! Reading vibration recordings and writing outputs.
 //!
+//! [`read_recording`] reads one channel of a WAV, delimited-text or MAT
+//! file into a [`Recording`] (samples in the file's units, sample rate in
+//! Hz); [`list_channels`] says what can be chosen.
+//!
 //! Writers ([`AtomicFile`], [`WavSink`], [`CsvSink`], [`write_json`]) never
 //! leave a half-written file: data goes to a temporary file in the target's
 //! directory that is renamed into place only when the writer finishes.
 
 mod atomic;
+mod csv_in;
 mod csv_sink;
 mod error;
+mod mat;
+mod recording;
+mod time_axis;
+mod wav;
 mod wav_sink;
 
 pub use atomic::AtomicFile;
 pub use csv_sink::{write_json, CsvColumn, CsvSink};
 pub use error::{RecordingError, WriteError};
+pub use recording::{list_channels, read_recording, ChannelSelector, ReadOptions, Recording};
+pub use time_axis::{TIME_RATE_REL_TOL, TIME_STEP_REL_TOL};
 pub use wav_sink::WavSink;

@@ -1,0 +1,156 @@
+//! WAV input through hound, one channel at a time.
+
+use std::fs::File;
+use std::io::BufReader;
+use std::path::Path;
+
+use hound::{SampleFormat, WavReader};
+
+use super::recording::{not_applicable, reconcile_rate, STORED_RATE_REL_TOL};
+use super::{ChannelSelector, ReadOptions, Recording, RecordingError};
+
+type Reader = WavReader<BufReader<File>>;
+
+fn open(path: &Path) -> Result<Reader, RecordingError> {
+    let file = File::open(path).map_err(|source| RecordingError::Open {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    WavReader::new(BufReader::new(file)).map_err(|e| wav_error(path, e))
+}
+
+fn wav_error(path: &Path, e: hound::Error) -> RecordingError {
+    let reason = match e {
+        hound::Error::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+            "file ends inside the header".to_string()
+        }
+        hound::Error::IoError(io) => io.to_string(),
+        hound::Error::Unsupported => {
+            "unsupported encoding (hound reads PCM 8/16/24/32-bit integer and 32-bit float)".into()
+        }
+        other => other.to_string(),
+    };
+    RecordingError::Wav {
+        path: path.to_path_buf(),
+        reason,
+    }
+}
+
+fn names(channels: u16) -> Vec<String> {
+    (0..channels).map(|c| c.to_string()).collect()
+}
+
+fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
+    if opts.var.is_some() {
+        return Err(not_applicable(path, "--var", "WAV", " (use --channel)"));
+    }
+    Ok(())
+}
+
+/// Channel indices `0..n` as text.
+pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, RecordingError> {
+    check_options(path, opts)?;
+    Ok(names(open(path)?.spec().channels))
+}
+
+/// Read the selected channel (default 0), streaming the interleaved data.
+pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, RecordingError> {
+    check_options(path, opts)?;
+    let mut reader = open(path)?;
+    let spec = reader.spec();
+    let n_channels = usize::from(spec.channels);
+    let channel = match &opts.channel {
+        None => 0,
+        Some(ChannelSelector::Index(i)) if *i < n_channels => *i,
+        Some(sel) => {
+            return Err(RecordingError::UnknownChannel {
+                path: path.to_path_buf(),
+                requested: sel.to_string(),
+                available: format!("0..={} (WAV channels have no names)", n_channels - 1),
+            })
+        }
+    };
+    let fs_hz = reconcile_rate(
+        path,
+        Some((f64::from(spec.sample_rate), "WAV header rate")),
+        opts.fs_hz,
+        STORED_RATE_REL_TOL,
+        String::new,
+    )?;
+    let declared_frames = u64::from(reader.duration());
+    if declared_frames == 0 {
+        return Err(RecordingError::Empty {
+            path: path.to_path_buf(),
+            what: "the data chunk is empty",
+        });
+    }
+    // The header may claim more than the file holds (truncation, or a
+    // hostile length field); reserve no more than the file could contain.
+    let file_len = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    let bytes_per_frame = (u64::from(spec.bits_per_sample).div_ceil(8) * n_channels as u64).max(1);
+    let capacity = declared_frames.min(file_len / bytes_per_frame) as usize;
+    let mut samples = Vec::with_capacity(capacity);
+
+    let truncated = |k: usize| RecordingError::Truncated {
+        path: path.to_path_buf(),
+        declared_frames,
+        complete_frames: (k / n_channels) as u64,
+    };
+    // hound reports a data chunk that ends early as `UnexpectedEof` at a
+    // sample boundary and as `Other` ("Failed to read enough bytes") inside
+    // a sample; a file opened for reading fails in no other `Other` way.
+    let sample_error = |k: usize, e: hound::Error| match e {
+        hound::Error::IoError(io)
+            if matches!(
+                io.kind(),
+                std::io::ErrorKind::UnexpectedEof | std::io::ErrorKind::Other
+            ) =>
+        {
+            truncated(k)
+        }
+        other => wav_error(path, other),
+    };
+    match spec.sample_format {
+        SampleFormat::Float => {
+            for (k, s) in reader.samples::<f32>().enumerate() {
+                let s = s.map_err(|e| sample_error(k, e))?;
+                if k % n_channels == channel {
+                    if !s.is_finite() {
+                        return Err(non_finite(path, k / n_channels, channel, f64::from(s)));
+                    }
+                    samples.push(f64::from(s));
+                }
+            }
+        }
+        SampleFormat::Int => {
+            // Full scale of a signed `bits`-bit integer: 2^(bits-1).
+            let scale = 1.0 / f64::from(spec.bits_per_sample.saturating_sub(1)).exp2();
+            for (k, s) in reader.samples::<i32>().enumerate() {
+                let s = s.map_err(|e| sample_error(k, e))?;
+                if k % n_channels == channel {
+                    samples.push(f64::from(s) * scale);
+                }
+            }
+        }
+    }
+    if (samples.len() as u64) < declared_frames {
+        // hound stops quietly if the data chunk is shorter than declared
+        // only in corner cases; make sure no frame went missing.
+        return Err(truncated(samples.len() * n_channels));
+    }
+    Ok(Recording {
+        path: path.to_path_buf(),
+        channel: channel.to_string(),
+        fs_hz,
+        samples,
+        unit: None,
+    })
+}
+
+fn non_finite(path: &Path, frame: usize, channel: usize, value: f64) -> RecordingError {
+    RecordingError::NonFinite {
+        path: path.to_path_buf(),
+        location: format!("frame {frame} (0-based), channel {channel}"),
+        value,
+    }
+}
