@@ -41,3 +41,14 @@ impl GaussianNoise {
         radius * c
     }
 }
+
+impl GaussianNoise {
+    /// An independent stream `stream` of the generator seeded with `seed`:
+    /// ChaCha's 64-bit stream id, so channel `c` of a record draws the same
+    /// noise whether or not the other channels are generated.
+    pub fn with_stream(seed: u64, stream: u64) -> Self {
+        let mut rng = ChaCha20Rng::seed_from_u64(seed);
+        rng.set_stream(stream);
+        Self { rng, spare: None }
+    }
+}
