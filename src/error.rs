@@ -10,6 +10,9 @@ pub enum Error {
     /// Speed profile.
     #[error(transparent)]
     Speed(#[from] crate::speed::SpeedError),
+    /// Dynamic model: parameters, fault, or static equilibrium.
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
     /// Writing an output file.
     #[error("{path}: cannot write: {source}")]
     Write {

@@ -1,0 +1,227 @@
+//! Localised faults: where they are, how wide, and the depth and angular
+//! extent they give (Eqs. 10, 12, 14).
+//!
+//! A fault of width L0 is a groove a roller drops into by
+//! c = r_g − √(r_g² − (L0/2)²) (the same for all three kinds), over an arc
+//! θ_ca = 2·asin(L0/2R) of the outer race (Eq. 10), 2·asin(L0/2r) of the
+//! inner race (Eq. 12) or θ_rc = 2·asin(L0/2r0) of the roller, r0 = d/2
+//! (Eq. 14). A roller is over the fault when cos(θ_i − θ_c) > cos(arc/2).
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use super::{ModelError, ModelParams, Side};
+
+/// Angle of the load-zone centre, rad: the bottom of the bearing, θ = 3π/2,
+/// for the paper's sign convention (outer ring pushed up by F, δ from Eq. 6;
+/// NOTES "Fault kinematics").
+pub const LOAD_ZONE_CENTRE_RAD: f64 = 3.0 * FRAC_PI_2;
+
+/// Where the fault is.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FaultKind {
+    /// Healthy bearing: no fault anywhere.
+    #[default]
+    None,
+    /// Outer-race fault (Sec. 2.3.1).
+    Outer,
+    /// Inner-race fault (Sec. 2.3.2).
+    Inner,
+    /// Rolling-element fault on roller 1 (Sec. 2.3.3).
+    Roller,
+}
+
+/// A fault: kind, width, which bearing, and its angular position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fault {
+    /// Where the fault is.
+    pub kind: FaultKind,
+    /// Fault width L0, m (ignored for [`FaultKind::None`]).
+    pub width_m: f64,
+    /// Which bearing carries it.
+    pub bearing: Side,
+    /// Ring faults: the fault centre θ_c (inner: its angle at t = 0), rad.
+    /// Roller faults: the defect's spin angle at t = 0 in the roller frame,
+    /// rad (the paper's "initial angle of the fault area", 0).
+    pub centre_angle_rad: f64,
+}
+
+impl Fault {
+    /// A healthy bearing.
+    pub fn healthy() -> Self {
+        Self {
+            kind: FaultKind::None,
+            width_m: 0.0,
+            bearing: Side::Right,
+            centre_angle_rad: LOAD_ZONE_CENTRE_RAD,
+        }
+    }
+
+    /// A fault of `kind` and width `width_m` on the right bearing at the
+    /// default angle: the load-zone centre for ring faults, 0 for a roller
+    /// (Sec. 2.3.3).
+    pub fn new(kind: FaultKind, width_m: f64) -> Self {
+        Self {
+            kind,
+            width_m,
+            bearing: Side::Right,
+            centre_angle_rad: Self::default_centre_angle_rad(kind),
+        }
+    }
+
+    /// Default θ_c of each kind.
+    pub fn default_centre_angle_rad(kind: FaultKind) -> f64 {
+        match kind {
+            FaultKind::Roller => 0.0,
+            _ => LOAD_ZONE_CENTRE_RAD,
+        }
+    }
+
+    /// The same fault on the other `bearing`.
+    pub fn on(self, bearing: Side) -> Self {
+        Self { bearing, ..self }
+    }
+
+    /// The same fault at another centre angle.
+    pub fn at_angle(self, centre_angle_rad: f64) -> Self {
+        Self {
+            centre_angle_rad,
+            ..self
+        }
+    }
+
+    /// Depth and arc of this fault in a bearing with `params`, validated:
+    /// the width must be positive and smaller than the roller (L0 < d, and
+    /// L0 < 2·r_g so the depth formula is real).
+    pub fn geometry(&self, params: &ModelParams) -> Result<FaultGeometry, ModelError> {
+        let invalid = |field, rule: String| ModelError::InvalidFault { field, rule };
+        if !self.centre_angle_rad.is_finite() {
+            return Err(invalid("centre_angle_deg", "must be a finite angle".into()));
+        }
+        if self.kind == FaultKind::None {
+            return Ok(FaultGeometry::NONE);
+        }
+        let l0 = self.width_m;
+        let d = params.geometry.roller_diameter_m;
+        let rg = params.rings.roller_section_radius_m;
+        if !(l0.is_finite() && l0 > 0.0) {
+            return Err(invalid("width_mm", format!("must be positive (got {} mm)", l0 * 1e3)));
+        }
+        if l0 >= d || l0 >= 2.0 * rg {
+            return Err(invalid(
+                "width_mm",
+                format!(
+                    "must be smaller than the roller: L0 = {} mm, d = {} mm, 2·r_g = {} mm",
+                    l0 * 1e3,
+                    d * 1e3,
+                    2e3 * rg
+                ),
+            ));
+        }
+        // The race or roller radius the arc is measured on (Eqs. 10, 12, 14).
+        let radius_m = match self.kind {
+            FaultKind::Outer => params.rings.outer_ring_radius_m,
+            FaultKind::Inner => params.rings.inner_ring_radius_m,
+            FaultKind::Roller | FaultKind::None => 0.5 * d,
+        };
+        let half = 0.5 * l0;
+        let arc_rad = 2.0 * (half / radius_m).asin();
+        Ok(FaultGeometry {
+            depth_m: fault_depth_m(l0, rg),
+            arc_rad,
+            cos_half_arc: (0.5 * arc_rad).cos(),
+        })
+    }
+}
+
+/// Depth a roller drops into a fault of width `width_m`, m (Eqs. 10/12/14):
+/// r_g − √(r_g² − (L0/2)²).
+///
+/// Written as (L0/2)² / (r_g + √(r_g² − (L0/2)²)), the same value without
+/// the cancellation of two nearly equal terms.
+pub fn fault_depth_m(width_m: f64, roller_section_radius_m: f64) -> f64 {
+    let half_sq = 0.25 * width_m * width_m;
+    let rg = roller_section_radius_m;
+    half_sq / (rg + (rg * rg - half_sq).sqrt())
+}
+
+/// Depth and angular extent of a fault.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FaultGeometry {
+    /// Drop depth c_outer / c_inner / c_roller, m.
+    pub depth_m: f64,
+    /// Central angle of the fault arc (θ_ca or θ_rc), rad.
+    pub arc_rad: f64,
+    /// cos(arc/2): a point at angular distance Δ from the centre is inside
+    /// when cos Δ exceeds this.
+    pub cos_half_arc: f64,
+}
+
+impl FaultGeometry {
+    /// No fault: zero depth, and a threshold no cosine exceeds.
+    pub const NONE: FaultGeometry = FaultGeometry {
+        depth_m: 0.0,
+        arc_rad: 0.0,
+        cos_half_arc: 2.0,
+    };
+
+    /// Depth at angular distance `offset_rad` from the fault centre: the full
+    /// depth inside the arc (cos offset > cos(arc/2), strict as in Eq. 10),
+    /// else zero.
+    pub fn depth_at(&self, offset_rad: f64) -> f64 {
+        if offset_rad.cos() > self.cos_half_arc {
+            self.depth_m
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A fault as written in a case file, in the paper's units.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FaultSpec {
+    /// `none`, `outer`, `inner` or `roller`.
+    pub kind: FaultKind,
+    /// Fault width L0, mm (required unless `kind = "none"`).
+    #[serde(default)]
+    pub width_mm: Option<f64>,
+    /// `right` (default) or `left`.
+    #[serde(default)]
+    pub bearing: Side,
+    /// Centre angle, degrees; default 270 (load zone) for ring faults, 0 for a roller.
+    #[serde(default)]
+    pub centre_angle_deg: Option<f64>,
+}
+
+impl FaultSpec {
+    /// The SI fault. The width is checked against the bearing later, by
+    /// [`Fault::geometry`].
+    pub fn build(&self) -> Result<Fault, ModelError> {
+        let width_m = match (self.kind, self.width_mm) {
+            (FaultKind::None, _) => 0.0,
+            (_, Some(w)) => w * 1e-3,
+            (_, None) => {
+                return Err(ModelError::InvalidFault {
+                    field: "width_mm",
+                    rule: "is required for an outer, inner or roller fault".into(),
+                })
+            }
+        };
+        let centre_angle_rad = self
+            .centre_angle_deg
+            .map_or(Fault::default_centre_angle_rad(self.kind), f64::to_radians);
+        Ok(Fault {
+            kind: self.kind,
+            width_m,
+            bearing: self.bearing,
+            centre_angle_rad,
+        })
+    }
+}
+
+/// The two race contacts of a roller defect in the roller frame (Eq. 14):
+/// the inner race at spin angle π/2 and the outer race at 3π/2.
+pub const ROLLER_INNER_CONTACT_RAD: f64 = FRAC_PI_2;
+/// See [`ROLLER_INNER_CONTACT_RAD`].
+pub const ROLLER_OUTER_CONTACT_RAD: f64 = PI + FRAC_PI_2;
