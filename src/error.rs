@@ -10,25 +10,34 @@ pub enum Error {
     /// Speed profile.
     #[error(transparent)]
     Speed(#[from] crate::speed::SpeedError),
+    /// Model parameters, fault or equilibrium.
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
+    /// Building or running a simulation.
+    #[error(transparent)]
+    Simulation(#[from] crate::simulation::SimulationError),
+    /// A case file.
+    #[error(transparent)]
+    Case(#[from] crate::case::CaseError),
     /// Reading a recording.
     #[error(transparent)]
     Recording(#[from] crate::io::RecordingError),
-    /// Writing an output through `io`'s atomic writers.
-    #[error(transparent)]
-    Output(#[from] crate::io::WriteError),
     /// Writing an output file.
-    #[error("{path}: cannot write: {source}")]
-    Write {
-        path: std::path::PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
+    /// Arguments that contradict each other.
+    #[error("{0}")]
+    Usage(String),
 }
 
 impl Error {
-    /// Process exit status for this error: 2 for bad input (the only kind so
-    /// far); runtime failures such as a diverging integration will map to 1.
+    /// Process exit status: 1 when a valid request failed while running (the
+    /// integration diverged, an output could not be written), 2 for bad input.
     pub fn exit_code(&self) -> u8 {
-        2
+        use crate::simulation::SimulationError as S;
+        match self {
+            Error::Simulation(S::Solver(_) | S::Write(_)) | Error::Write(_) => 1,
+            _ => 2,
+        }
     }
 }
