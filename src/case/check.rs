@@ -1,6 +1,6 @@
 //! What a case verifies.
 
-use crate::simulation::VariantName;
+use crate::model::Variant;
 
 /// Gated checks fail the run; claims are reported only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -48,7 +48,7 @@ pub enum Check {
     /// (relative) of k × theory, in every run of `variant` (every size).
     Order {
         kind: CheckKind,
-        variant: VariantName,
+        variant: Variant,
         family: Family,
         k: u32,
         /// Relative error bound, e.g. 0.001 for 0.1 %.
@@ -61,7 +61,7 @@ pub enum Check {
     /// case by at least `margin` in `metric` (dB for levels: 20·log10 ratio).
     BeatsControl {
         kind: CheckKind,
-        variant: VariantName,
+        variant: Variant,
         family: Family,
         control: String,
         metric: Metric,
@@ -72,7 +72,7 @@ pub enum Check {
     /// of the `other` case (another sweep).
     AboveOther {
         kind: CheckKind,
-        variant: VariantName,
+        variant: Variant,
         other: String,
         metric: Metric,
     },
@@ -80,7 +80,7 @@ pub enum Check {
     /// `min_rank_correlation`, and the largest size above the smallest).
     GrowsWithSize {
         kind: CheckKind,
-        variant: VariantName,
+        variant: Variant,
         metric: Metric,
         min_rank_correlation: f64,
     },
@@ -89,14 +89,14 @@ pub enum Check {
     /// the simulated speed.
     SpeedEstimate {
         kind: CheckKind,
-        variant: VariantName,
+        variant: Variant,
         bound: f64,
     },
     /// The polynomial fitted to the estimated speed reproduces the input
     /// curve within `bound` (relative RMS, same span as `speed-estimate`).
     SpeedFit {
         kind: CheckKind,
-        variant: VariantName,
+        variant: Variant,
         bound: f64,
     },
 }

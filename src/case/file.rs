@@ -2,8 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{Check, CaseError};
-use crate::simulation::{SimulationSpec, VariantName};
+use super::{CaseError, Check};
+use crate::model::Variant;
+use crate::simulation::SimulationSpec;
 
 /// Where the analysis takes the shaft speed from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -89,7 +90,7 @@ fn default_refit() -> Refit {
 pub struct SweepSpec {
     /// Model variants to run (default: the `[simulation]` variant).
     #[serde(default)]
-    pub variants: Vec<VariantName>,
+    pub variants: Vec<Variant>,
     /// Fault widths L0, mm (default: the `[simulation]` size).
     #[serde(default)]
     pub fault_sizes_mm: Vec<f64>,
@@ -125,7 +126,7 @@ pub struct Case {
 
 impl Case {
     /// The (variant, fault size in mm) of every run, in a fixed order.
-    pub fn runs(&self) -> Vec<(VariantName, f64)> {
+    pub fn runs(&self) -> Vec<(Variant, f64)> {
         let variants = if self.sweep.variants.is_empty() {
             vec![self.simulation.variant]
         } else {
@@ -161,22 +162,34 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
     };
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
     if case.id != stem {
-        return Err(invalid("id", format!("is `{}` but the file is `{stem}.toml`", case.id)));
+        return Err(invalid(
+            "id",
+            format!("is `{}` but the file is `{stem}.toml`", case.id),
+        ));
     }
-    if case.sweep.fault_sizes_mm.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
-        return Err(invalid("sweep.fault_sizes_mm", "must all be positive".into()));
+    if case
+        .sweep
+        .fault_sizes_mm
+        .iter()
+        .any(|s| !(s.is_finite() && *s > 0.0))
+    {
+        return Err(invalid(
+            "sweep.fault_sizes_mm",
+            "must all be positive".into(),
+        ));
     }
     for check in &case.checks {
         let (variant, bound) = match check {
-            Check::Order { variant, k, bound, .. } => {
+            Check::Order {
+                variant, k, bound, ..
+            } => {
                 if !(1..=3).contains(k) {
                     return Err(invalid("checks.k", format!("is {k}; must be 1, 2 or 3")));
                 }
                 (*variant, Some(*bound))
             }
-            Check::SpeedEstimate { variant, bound, .. } | Check::SpeedFit { variant, bound, .. } => {
-                (*variant, Some(*bound))
-            }
+            Check::SpeedEstimate { variant, bound, .. }
+            | Check::SpeedFit { variant, bound, .. } => (*variant, Some(*bound)),
             Check::BeatsControl { variant, .. }
             | Check::AboveOther { variant, .. }
             | Check::GrowsWithSize { variant, .. } => (*variant, None),

@@ -1,6 +1,7 @@
 //! One module per subcommand; `run` dispatches.
 
 mod orders;
+mod simulate;
 
 use std::process::ExitCode;
 
@@ -10,5 +11,6 @@ use crate::cli::{Cli, Command};
 pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
     match cli.command {
         Command::Orders(args) => orders::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
     }
 }

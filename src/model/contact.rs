@@ -127,7 +127,14 @@ pub(crate) fn bearing_force(
     (dx, dy): (f64, f64),
 ) -> (f64, f64) {
     match *rule {
-        DepthRule::Healthy => sum::<false>(set, law, (cos_set, sin_set), (dx, dy), (0.0, 0.0, 2.0, 0.0), 0.0),
+        DepthRule::Healthy => sum::<false>(
+            set,
+            law,
+            (cos_set, sin_set),
+            (dx, dy),
+            (0.0, 0.0, 2.0, 0.0),
+            0.0,
+        ),
         DepthRule::Race {
             cos_centre,
             sin_centre,
@@ -137,12 +144,22 @@ pub(crate) fn bearing_force(
             law,
             (cos_set, sin_set),
             (dx, dy),
-            (cos_centre, sin_centre, geometry.cos_half_arc, geometry.depth_m),
+            (
+                cos_centre,
+                sin_centre,
+                geometry.cos_half_arc,
+                geometry.depth_m,
+            ),
             0.0,
         ),
-        DepthRule::FirstRoller { depth_m } => {
-            sum::<false>(set, law, (cos_set, sin_set), (dx, dy), (0.0, 0.0, 2.0, 0.0), depth_m)
-        }
+        DepthRule::FirstRoller { depth_m } => sum::<false>(
+            set,
+            law,
+            (cos_set, sin_set),
+            (dx, dy),
+            (0.0, 0.0, 2.0, 0.0),
+            depth_m,
+        ),
     }
 }
 

@@ -63,7 +63,10 @@ impl BearingContacts {
     }
     /// Rollers with δ_i > 0.
     pub fn loaded_rollers(&self) -> usize {
-        self.load_n[..self.count].iter().filter(|&&p| p > 0.0).count()
+        self.load_n[..self.count]
+            .iter()
+            .filter(|&&p| p > 0.0)
+            .count()
     }
 }
 
@@ -197,7 +200,9 @@ impl BearingModel {
         let (k, base, spacing) = match fault.kind {
             FaultKind::None => return Vec::new(),
             FaultKind::Outer => (orders.ftf, fault.centre_angle_rad, step),
-            FaultKind::Inner if physical => (orders.inner_relative(), -fault.centre_angle_rad, step),
+            FaultKind::Inner if physical => {
+                (orders.inner_relative(), -fault.centre_angle_rad, step)
+            }
             FaultKind::Inner => (orders.inner_relative(), fault.centre_angle_rad, step),
             FaultKind::Roller => (orders.bsf, fault.centre_angle_rad + 0.5 * PI, PI),
         };
@@ -205,11 +210,18 @@ impl BearingModel {
             match fault.kind {
                 FaultKind::Roller if n.rem_euclid(2) == 0 => (1, PassageContact::InnerRace),
                 FaultKind::Roller => (1, PassageContact::OuterRace),
-                FaultKind::Inner if physical => {
-                    (n.rem_euclid(n0 as i64) as usize + 1, PassageContact::InnerRace)
-                }
-                FaultKind::Inner => ((-n).rem_euclid(n0 as i64) as usize + 1, PassageContact::InnerRace),
-                _ => ((-n).rem_euclid(n0 as i64) as usize + 1, PassageContact::OuterRace),
+                FaultKind::Inner if physical => (
+                    n.rem_euclid(n0 as i64) as usize + 1,
+                    PassageContact::InnerRace,
+                ),
+                FaultKind::Inner => (
+                    (-n).rem_euclid(n0 as i64) as usize + 1,
+                    PassageContact::InnerRace,
+                ),
+                _ => (
+                    (-n).rem_euclid(n0 as i64) as usize + 1,
+                    PassageContact::OuterRace,
+                ),
             }
         };
         if !(t_end_s > t_start_s) {

@@ -1,0 +1,154 @@
+//! `axlebox simulate`: run the model, write the record and its sidecar.
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use axlebox::case::load_case;
+use axlebox::model::{FaultKind, Side, Variant};
+use axlebox::simulation::{
+    write_record, NoiseEnvelope, NoiseSpec, RecordFormat, Sidecar, Simulation, SimulationSpec,
+    DEFAULT_DOPRI_ATOL, DEFAULT_DOPRI_RTOL,
+};
+use axlebox::solver::Method;
+use axlebox::speed::SpeedSpec;
+
+use crate::cli::{FaultArg, IntegratorArg, NoiseEnvelopeArg, SideArg, SimulateArgs, VariantArg};
+
+/// Defaults of a bare `axlebox simulate`: the paper's Sec. 3.3 outer-fault run.
+fn default_spec() -> SimulationSpec {
+    SimulationSpec {
+        bearing: "crh-axlebox".into(),
+        variant: Variant::Paper,
+        fault: FaultKind::Outer,
+        fault_size_mm: 1.0,
+        fault_bearing: Side::Right,
+        fault_angle_deg: None,
+        speed: SpeedSpec::Eq25,
+        duration_s: 7.5,
+        fs_hz: axlebox::simulation::PAPER_FS_HZ,
+        integrator: Method::default(),
+        noise: None,
+        seed: 0,
+    }
+}
+
+fn spec_from_args(args: &SimulateArgs) -> Result<SimulationSpec, axlebox::Error> {
+    let mut spec = match &args.case {
+        Some(path) => load_case(path)?.simulation,
+        None => default_spec(),
+    };
+    if let Some(b) = &args.bearing {
+        spec.bearing = b.clone();
+    }
+    if let Some(f) = args.fault {
+        spec.fault = match f {
+            FaultArg::None => FaultKind::None,
+            FaultArg::Outer => FaultKind::Outer,
+            FaultArg::Inner => FaultKind::Inner,
+            FaultArg::Roller => FaultKind::Roller,
+        };
+    }
+    if let Some(s) = args.fault_size_mm {
+        spec.fault_size_mm = s;
+    }
+    if let Some(side) = args.fault_bearing {
+        spec.fault_bearing = match side {
+            SideArg::Right => Side::Right,
+            SideArg::Left => Side::Left,
+        };
+    }
+    if args.fault_angle_deg.is_some() {
+        spec.fault_angle_deg = args.fault_angle_deg;
+    }
+    if let Some(text) = &args.speed {
+        spec.speed = SpeedSpec::parse(text)?;
+    }
+    if let Some(d) = args.duration_s {
+        spec.duration_s = d;
+    }
+    if let Some(fs) = args.fs_hz {
+        spec.fs_hz = fs;
+    }
+    if let Some(v) = args.variant {
+        spec.variant = match v {
+            VariantArg::Paper => Variant::Paper,
+            VariantArg::Consistent => Variant::Consistent,
+        };
+    }
+    match args.integrator {
+        Some(IntegratorArg::Rk4) => {
+            spec.integrator = Method::rk4(
+                args.step_s
+                    .unwrap_or(1.0 / axlebox::simulation::PAPER_FS_HZ),
+            );
+        }
+        Some(IntegratorArg::Dopri5) => {
+            spec.integrator = Method::dormand_prince(
+                args.rtol.unwrap_or(DEFAULT_DOPRI_RTOL),
+                args.atol.unwrap_or(DEFAULT_DOPRI_ATOL),
+            );
+        }
+        None => {
+            if let (Some(step), Method::Rk4 { step_s, .. }) = (args.step_s, &mut spec.integrator) {
+                *step_s = step;
+            }
+        }
+    }
+    if let Some(snr_db) = args.snr_db {
+        let envelope = match args.noise_envelope {
+            Some(NoiseEnvelopeArg::Constant) => NoiseEnvelope::Constant,
+            Some(NoiseEnvelopeArg::FollowsSpeed) | None => NoiseEnvelope::FollowsSpeed,
+        };
+        spec.noise = Some(NoiseSpec { snr_db, envelope });
+    }
+    if let Some(seed) = args.seed {
+        spec.seed = seed;
+    }
+    Ok(spec)
+}
+
+pub fn run(args: &SimulateArgs) -> Result<ExitCode, axlebox::Error> {
+    let spec = spec_from_args(args)?;
+    let sidecar_path = args.out.with_extension("json");
+    if sidecar_path == args.out {
+        return Err(axlebox::Error::Usage(format!(
+            "{}: the record cannot be a .json file (the sidecar takes that name)",
+            args.out.display()
+        )));
+    }
+    let started = Instant::now();
+    let sim = Simulation::new(&spec)?;
+    let progress = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        let bar = ProgressBar::with_draw_target(
+            Some(sim.n_samples() as u64),
+            ProgressDrawTarget::stderr(),
+        );
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed_precise} eta {eta}")
+                .expect("static template"),
+        );
+        bar
+    };
+    let format = if args.csv {
+        RecordFormat::Csv
+    } else {
+        RecordFormat::Wav
+    };
+    let summary = write_record(&sim, &args.out, format, &progress)?;
+    progress.finish_and_clear();
+    axlebox::io::write_json(&sidecar_path, &Sidecar::new(&sim, &summary))
+        .map_err(axlebox::simulation::SimulationError::from)?;
+    eprintln!(
+        "wrote {} ({} samples x 8 channels at {} Hz) and {} in {:.2} s",
+        args.out.display(),
+        sim.n_samples(),
+        spec.fs_hz,
+        sidecar_path.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(ExitCode::SUCCESS)
+}
