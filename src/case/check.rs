@@ -1,6 +1,6 @@
 //! What a case verifies.
 
-use crate::model::Variant;
+use crate::model::{FaultKind, Variant};
 
 /// Gated checks fail the run; claims are reported only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -84,6 +84,12 @@ pub enum Check {
         metric: Metric,
         min_rank_correlation: f64,
     },
+    /// The analysis's verdict on every run of `variant` is `expected`.
+    Diagnosis {
+        kind: CheckKind,
+        variant: Variant,
+        expected: FaultKind,
+    },
     /// The speed estimated from the vibration is within `bound` (relative RMS
     /// over the part above 20 % of max speed, first and last 5 % excluded) of
     /// the simulated speed.
@@ -109,6 +115,7 @@ impl Check {
             | Check::BeatsControl { kind, .. }
             | Check::AboveOther { kind, .. }
             | Check::GrowsWithSize { kind, .. }
+            | Check::Diagnosis { kind, .. }
             | Check::SpeedEstimate { kind, .. }
             | Check::SpeedFit { kind, .. } => *kind,
         }

@@ -190,7 +190,8 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
             }
             Check::SpeedEstimate { variant, bound, .. }
             | Check::SpeedFit { variant, bound, .. } => (*variant, Some(*bound)),
-            Check::BeatsControl { variant, .. }
+            Check::Diagnosis { variant, .. }
+            | Check::BeatsControl { variant, .. }
             | Check::AboveOther { variant, .. }
             | Check::GrowsWithSize { variant, .. } => (*variant, None),
         };
@@ -207,4 +208,64 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
         }
     }
     Ok(case)
+}
+
+/// The case files shipped in `cases/`, sorted by id.
+pub fn list_cases(dir: &Path) -> Result<Vec<PathBuf>, CaseError> {
+    let entries = std::fs::read_dir(dir).map_err(|source| CaseError::Read {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut paths: Vec<PathBuf> = entries
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    Ok(paths)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cases_dir() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("cases")
+    }
+
+    #[test]
+    fn every_shipped_case_loads() {
+        let paths = list_cases(&cases_dir()).unwrap();
+        assert!(paths.len() >= 8, "{paths:?}");
+        for p in paths {
+            let case = load_case(&p).unwrap_or_else(|e| panic!("{e}"));
+            assert!(!case.runs().is_empty());
+            for check in &case.checks {
+                if let Some(dep) = check.depends_on() {
+                    assert!(cases_dir().join(format!("{dep}.toml")).exists(), "{dep}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
+        let bad = src.replace("duration_s = 7.5", "duration_s = 7.5\ndurashun_s = 1");
+        let path = dir.path().join("eq25-outer.toml");
+        std::fs::write(&path, bad).unwrap();
+        let msg = load_case(&path).unwrap_err().to_string();
+        assert!(msg.contains("durashun_s") && msg.contains("line"), "{msg}");
+    }
+
+    #[test]
+    fn id_must_match_the_file_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
+        let path = dir.path().join("renamed.toml");
+        std::fs::write(&path, src).unwrap();
+        let msg = load_case(&path).unwrap_err().to_string();
+        assert!(msg.contains("`id`"), "{msg}");
+    }
 }

@@ -12,4 +12,7 @@ mod file;
 
 pub use check::{Check, CheckKind, Family, Metric};
 pub use error::CaseError;
-pub use file::{load_case, AnalysisSpec, Case, SpeedSource, SweepSpec};
+pub use file::{
+    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, Refit, SpectrumMethod, SpeedSource,
+    SweepSpec,
+};
