@@ -67,6 +67,7 @@ fn csv_delimiters_and_headerless_files() {
         ("tab.tsv", "1\t2\n3\t4\n"),
         ("blank.txt", "  1    2\n3 4  \n"),
         ("comma.txt", "1, 2\n3 ,4\n"),
+        ("bom.csv", "\u{feff}a,b\n1,2\n3,4\n"),
     ];
     for (name, text) in cases {
         let p = write(dir.path(), name, text);
@@ -80,6 +81,12 @@ fn csv_delimiters_and_headerless_files() {
         );
         assert!(check_message(&err, &p).contains("--fs-hz"));
     }
+    // A byte-order mark must not hide the time_s column.
+    let p = write(dir.path(), "bomtime.csv", "\u{feff}time_s,x\n0,1\n0.5,2\n");
+    assert_eq!(
+        read_recording(&p, &ReadOptions::default()).unwrap().fs_hz,
+        2.0
+    );
     let p = dir.path().join("tab.tsv");
     assert_eq!(
         list_channels(&p, &ReadOptions::default()).unwrap(),

@@ -164,6 +164,8 @@ fn layout(
             what: "the file has no non-blank line",
         });
     };
+    // Spreadsheet exports often start with a UTF-8 byte-order mark.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let delimiter = Delimiter::detect(text);
     let cells: Vec<&str> = delimiter.cells(text).collect();
     let numbers: Option<Vec<f64>> = cells.iter().map(|c| c.parse::<f64>().ok()).collect();
