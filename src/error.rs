@@ -23,9 +23,12 @@ pub enum Error {
 }
 
 impl Error {
-    /// Process exit status for this error: 2 for bad input (the only kind so
-    /// far); runtime failures such as a diverging integration will map to 1.
+    /// Process exit status for this error: 2 for bad input, 1 for runtime
+    /// failures (a static equilibrium that does not converge).
     pub fn exit_code(&self) -> u8 {
-        2
+        match self {
+            Error::Model(crate::model::ModelError::EquilibriumNotConverged { .. }) => 1,
+            _ => 2,
+        }
     }
 }

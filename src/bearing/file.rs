@@ -223,7 +223,10 @@ mod tests {
              [load]\naxle_load_n = 1.0\naxle_load_kn = 2.0\n",
         );
         let msg = load_bearing_file(f.path()).unwrap_err().to_string();
-        assert!(msg.contains("line 8") && msg.contains("axle_load_kn"), "{msg}");
+        assert!(
+            msg.contains("line 8") && msg.contains("axle_load_kn"),
+            "{msg}"
+        );
     }
 
     #[test]

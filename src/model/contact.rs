@@ -9,30 +9,33 @@ pub const HERTZ_EXPONENT: f64 = 10.0 / 9.0;
 /// δ^(10/9) for δ > 0, accurate to a few ulp, without `powf`.
 ///
 /// δ^(10/9) = δ·(δ·z⁸) with z = δ^(−1/9). z starts from the exponent-bit
-/// estimate bits(z) ≈ bits(1) − (bits(δ) − bits(1))/9 (a log-linear
-/// approximation, relative error < 1 %), then two steps of the third-order
-/// series z ← z·(1 + ε/9 + 5ε²/81 + 95ε³/2187), ε = 1 − δ·z⁹, which is the
-/// binomial series of (1 − ε)^(−1/9): the error goes from ~6e-2 to ~4e-6 to
-/// below 1e-20. No division, no libm call; `benches/model.rs` measures it
-/// against `powf` and δ·cbrt(cbrt δ). Subnormal, infinite and NaN inputs fall
-/// back to `powf`.
+/// estimate bits(z) ≈ bits(1) − (bits(δ) − bits(1))/9 − bias (a log-linear
+/// approximation; the bias centres its error, |ε| ≤ 0.27 instead of 0.81),
+/// then three steps of the third-order series
+/// z ← z·(1 + ε/9 + 5ε²/81 + 95ε³/2187), ε = 1 − δ·z⁹, which is the binomial
+/// series of (1 − ε)^(−1/9): |ε| goes 0.27 → ~2e-3 → ~1e-10 → round-off.
+/// No division, no libm call; `benches/model.rs` measures it against `powf`
+/// and δ·cbrt(cbrt δ). Subnormal, infinite and NaN inputs fall back to `powf`.
 ///
 /// # References
 /// - J. F. Blinn, "Floating-point tricks", IEEE Computer Graphics and
 ///   Applications 17(4), 1997 (the exponent-bit estimate of a power).
 #[inline(always)]
 pub fn pow_10_9(delta: f64) -> f64 {
-    if !(delta >= f64::MIN_POSITIVE && delta < f64::INFINITY) {
+    if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&delta) {
         return delta.powf(HERTZ_EXPONENT);
     }
     const ONE_BITS: i64 = 0x3FF0_0000_0000_0000;
+    // 0.06 of one binade (2^52 mantissa units): the bias that minimised the
+    // largest |ε| of the estimate in a scan of δ over 1e-300…1e300.
+    const BIAS_BITS: i64 = 270_215_977_642_230;
     let bits = delta.to_bits() as i64;
-    let mut z = f64::from_bits((ONE_BITS - (bits - ONE_BITS) / 9) as u64);
+    let mut z = f64::from_bits((ONE_BITS - (bits - ONE_BITS) / 9 - BIAS_BITS) as u64);
     // Binomial coefficients of (1 − ε)^(−1/9) up to ε³.
     const C1: f64 = 1.0 / 9.0;
     const C2: f64 = 5.0 / 81.0;
     const C3: f64 = 95.0 / 2187.0;
-    for _ in 0..2 {
+    for _ in 0..3 {
         let z2 = z * z;
         let z4 = z2 * z2;
         let z8 = z4 * z4;
@@ -127,7 +130,14 @@ pub(crate) fn bearing_force(
     (dx, dy): (f64, f64),
 ) -> (f64, f64) {
     match *rule {
-        DepthRule::Healthy => sum::<false>(set, law, (cos_set, sin_set), (dx, dy), (0.0, 0.0, 2.0, 0.0), 0.0),
+        DepthRule::Healthy => sum::<false>(
+            set,
+            law,
+            (cos_set, sin_set),
+            (dx, dy),
+            (0.0, 0.0, 2.0, 0.0),
+            0.0,
+        ),
         DepthRule::Race {
             cos_centre,
             sin_centre,
@@ -137,12 +147,22 @@ pub(crate) fn bearing_force(
             law,
             (cos_set, sin_set),
             (dx, dy),
-            (cos_centre, sin_centre, geometry.cos_half_arc, geometry.depth_m),
+            (
+                cos_centre,
+                sin_centre,
+                geometry.cos_half_arc,
+                geometry.depth_m,
+            ),
             0.0,
         ),
-        DepthRule::FirstRoller { depth_m } => {
-            sum::<false>(set, law, (cos_set, sin_set), (dx, dy), (0.0, 0.0, 2.0, 0.0), depth_m)
-        }
+        DepthRule::FirstRoller { depth_m } => sum::<false>(
+            set,
+            law,
+            (cos_set, sin_set),
+            (dx, dy),
+            (0.0, 0.0, 2.0, 0.0),
+            depth_m,
+        ),
     }
 }
 
@@ -184,25 +204,42 @@ fn sum<const RACE_FAULT: bool>(
 mod tests {
     use super::*;
 
-    /// Relative accuracy required of the fast power (the brief's ~1e-12;
-    /// it reaches a few ulp).
+    /// Relative accuracy required of the fast power: the brief asks ~1e-12;
+    /// it and both references are a few ulp (≤ ~1e-15) from exact.
     const POW_REL_TOL: f64 = 1e-14;
 
     #[test]
-    fn fast_power_matches_powf_over_all_relevant_scales() {
-        // Logarithmic sweep from 1e-300 to 1e300 m: contact deflections are
-        // ~1e-10 to 1e-5 m, the rest checks the range reduction.
-        let mut worst = 0.0f64;
-        let mut x = 1e-300;
-        while x < 1e300 {
+    fn fast_power_matches_exact_references() {
+        // Reference over 1e-250…1e250 (beyond ~1e±277 the result leaves the
+        // normal range): δ·cbrt(cbrt δ), a few ulp from exact. `powf` is not
+        // a good reference far from 1: its exponent fl(10/9) is off by
+        // ~6e-17, which costs 6e-17·|ln δ| (3e-14 at 1e-250; found against
+        // 40-digit mpmath, where the fast version stays within 2.1e-15).
+        let mut worst_cbrt = 0.0f64;
+        let mut worst_powf = 0.0f64;
+        let mut x = 1e-250;
+        while x < 1e250 {
             for m in [1.0, 1.1, 1.37, 1.999, 2.5, 3.7, 5.1, 7.77, 9.99] {
                 let d = x * m;
-                let exact = pow_10_9_powf(d);
-                worst = worst.max(((pow_10_9(d) - exact) / exact).abs());
+                let reference = pow_10_9_cbrt(d);
+                worst_cbrt = worst_cbrt.max(((pow_10_9(d) - reference) / reference).abs());
+                // Contact deflections (1e-15…1e-3 m): powf's exponent error is
+                // < 6e-17·35 = 2e-15 there.
+                if (1e-15..1e-3).contains(&d) {
+                    let p = pow_10_9_powf(d);
+                    worst_powf = worst_powf.max(((pow_10_9(d) - p) / p).abs());
+                }
             }
             x *= 10.0;
         }
-        assert!(worst < POW_REL_TOL, "worst relative error {worst:e}");
+        assert!(
+            worst_cbrt < POW_REL_TOL,
+            "worst relative error vs cbrt {worst_cbrt:e}"
+        );
+        assert!(
+            worst_powf < POW_REL_TOL,
+            "worst relative error vs powf {worst_powf:e}"
+        );
     }
 
     #[test]

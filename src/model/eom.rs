@@ -18,8 +18,8 @@ enum FaultMotion {
     FixedRace { cos_centre: f64, sin_centre: f64 },
     /// Inner-race fault turning with the shaft: θ_c(t) = θ_c0 + φ(t).
     TurningRace { cos_centre0: f64, sin_centre0: f64 },
-    /// Paper's roller rule: roller 1's position γ − ψ0 tested against the
-    /// contact phases π/2 and 3π/2 (Eq. 14).
+    /// Paper's roller rule: the defect direction γ + ψ0, with γ roller 1's
+    /// position, tested against the contact phases π/2 and 3π/2 (Eq. 14).
     RollerPosition { cos_phase0: f64, sin_phase0: f64 },
     /// Physical roller rule: spin angle ψ = ψ0 + BSF·φ tested against both
     /// contact phases.
@@ -226,8 +226,8 @@ impl BearingModel {
                 cos_phase0,
                 sin_phase0,
             } => {
-                // sin(γ − ψ0): cos of the offset from π/2 (and minus that from 3π/2).
-                let s = set.1 * cos_phase0 - set.0 * sin_phase0;
+                // sin(γ + ψ0): cos of the offset from π/2 (and minus that from 3π/2).
+                let s = set.1 * cos_phase0 + set.0 * sin_phase0;
                 roller_depth(s, &g)
             }
             FaultMotion::RollerSpin {
@@ -297,8 +297,20 @@ impl OdeSystem<STATE_LEN> for BearingModel {
 
         let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
         let rule_l = self.depth_rule(Side::Left, &shaft, trig, set);
-        let (fxr, fyr) = bearing_force(&self.rollers, &self.law, &rule_r, set, (xr1 - xr2, yr1 - yr2));
-        let (fxl, fyl) = bearing_force(&self.rollers, &self.law, &rule_l, set, (xl1 - xl2, yl1 - yl2));
+        let (fxr, fyr) = bearing_force(
+            &self.rollers,
+            &self.law,
+            &rule_r,
+            set,
+            (xr1 - xr2, yr1 - yr2),
+        );
+        let (fxl, fyl) = bearing_force(
+            &self.rollers,
+            &self.law,
+            &rule_l,
+            set,
+            (xl1 - xl2, yl1 - yl2),
+        );
 
         let p = &self.params;
         let (mc, k, c) = (
@@ -328,19 +340,22 @@ impl OdeSystem<STATE_LEN> for BearingModel {
         dydt[..12].copy_from_slice(&y[12..]);
         // Eq. 1: shaft centre.
         dydt[12] = (-c * vxc - k * (xc - xr1) - k * (xc - xl1) + fx_u) / mc;
-        dydt[13] = (-c * vyc - k * (yc - yr1) - k * (yc - yl1) + fy_u) / mc - p.load.gravity_m_per_s2;
+        dydt[13] =
+            (-c * vyc - k * (yc - yr1) - k * (yc - yl1) + fy_u) / mc - p.load.gravity_m_per_s2;
         // Eq. 2: right bearing, inner ring then outer ring.
         dydt[14] = (-c1 * vxr1 - k1 * xr1 + kr * (xc - xr1) - fxr * ci) / m1;
         dydt[15] = (-c1 * vyr1 - k1 * yr1 + kr * (yc - yr1) - fyr * ci - f_in) / m1;
         dydt[16] = (-c2 * vxr2 - k2 * xr2 + fxr * co) / m2;
-        dydt[17] = (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) / m2;
+        dydt[17] =
+            (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) / m2;
         // Eq. 4, first line: right resonator.
         dydt[18] = (-cb * (vrb - vyr2) - kb * (yrb - yr2)) / mb;
         // Eq. 3: left bearing.
         dydt[19] = (-c1 * vxl1 - k1 * xl1 + kr * (xc - xl1) - fxl * ci) / m1;
         dydt[20] = (-c1 * vyl1 - k1 * yl1 + kr * (yc - yl1) - fyl * ci - f_in) / m1;
         dydt[21] = (-c2 * vxl2 - k2 * xl2 + fxl * co) / m2;
-        dydt[22] = (-(c2 + cb) * vyl2 - (k2 + kb) * yl2 + kb * ylb + cb * vlb + fyl * co + f_out) / m2;
+        dydt[22] =
+            (-(c2 + cb) * vyl2 - (k2 + kb) * yl2 + kb * ylb + cb * vlb + fyl * co + f_out) / m2;
         // Eq. 4, second line, with its typo ẏ_rb → ẏ_lb corrected.
         dydt[23] = (-cb * (vlb - vyl2) - kb * (ylb - yl2)) / mb;
     }

@@ -103,7 +103,7 @@ impl BearingModel {
     /// The static equilibrium with its convergence record.
     pub fn solve_equilibrium(&self, t0_s: f64) -> Result<Equilibrium, ModelError> {
         let tolerance_n = EQUILIBRIUM_RELATIVE_FORCE_TOL * self.force_scale_n();
-        let residual = |q: &Positions| Positions::from(self.static_residual_n(t0_s, &q.clone().into()));
+        let residual = |q: &Positions| Positions::from(self.static_residual_n(t0_s, &(*q).into()));
         let mut q = Positions::zeros();
         let mut r = residual(&q);
         let mut lambda = 0.0;
@@ -130,7 +130,11 @@ impl BearingModel {
                 }
             }
             let Some(step) = system.lu().solve(&(-r)) else {
-                lambda = if lambda == 0.0 { LM_START } else { lambda * LM_FACTOR };
+                lambda = if lambda == 0.0 {
+                    LM_START
+                } else {
+                    lambda * LM_FACTOR
+                };
                 if lambda > LM_MAX {
                     break;
                 }
@@ -152,10 +156,18 @@ impl BearingModel {
                 Some((q_new, r_new)) => {
                     q = q_new;
                     r = r_new;
-                    lambda = if lambda <= LM_START { 0.0 } else { lambda / LM_FACTOR };
+                    lambda = if lambda <= LM_START {
+                        0.0
+                    } else {
+                        lambda / LM_FACTOR
+                    };
                 }
                 None => {
-                    lambda = if lambda == 0.0 { LM_START } else { lambda * LM_FACTOR };
+                    lambda = if lambda == 0.0 {
+                        LM_START
+                    } else {
+                        lambda * LM_FACTOR
+                    };
                     if lambda > LM_MAX {
                         break;
                     }

@@ -105,7 +105,10 @@ impl Fault {
         let d = params.geometry.roller_diameter_m;
         let rg = params.rings.roller_section_radius_m;
         if !(l0.is_finite() && l0 > 0.0) {
-            return Err(invalid("width_mm", format!("must be positive (got {} mm)", l0 * 1e3)));
+            return Err(invalid(
+                "width_mm",
+                format!("must be positive (got {} mm)", l0 * 1e3),
+            ));
         }
         if l0 >= d || l0 >= 2.0 * rg {
             return Err(invalid(

@@ -39,7 +39,9 @@ pub use fault::{
     ROLLER_INNER_CONTACT_RAD, ROLLER_OUTER_CONTACT_RAD,
 };
 pub use modes::LinearMode;
-pub use outputs::{BearingAcceleration, BearingContacts, FaultPassage, PassageContact, SensorOutputs};
+pub use outputs::{
+    BearingAcceleration, BearingContacts, FaultPassage, PassageContact, SensorOutputs,
+};
 pub use params::{
     ContactParams, LoadParams, ModelParams, ResonatorParams, RingParams, ShaftParams, MAX_ROLLERS,
 };

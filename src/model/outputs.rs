@@ -63,7 +63,10 @@ impl BearingContacts {
     }
     /// Rollers with δ_i > 0.
     pub fn loaded_rollers(&self) -> usize {
-        self.load_n[..self.count].iter().filter(|&&p| p > 0.0).count()
+        self.load_n[..self.count]
+            .iter()
+            .filter(|&&p| p > 0.0)
+            .count()
     }
 }
 
@@ -182,7 +185,7 @@ impl BearingModel {
     /// - outer fault: cage angle ftf·φ + 2π(i−1)/N0 = θ_c;
     /// - inner fault, paper: (1 − ftf)·φ + 2π(i−1)/N0 = θ_c (fault fixed);
     /// - inner fault, physical: ftf·φ + 2π(i−1)/N0 = θ_c0 + φ (fault turning);
-    /// - roller fault: roller 1's defect phase BSF·φ − ψ0 = π/2 (inner race)
+    /// - roller fault: roller 1's defect phase ψ0 + BSF·φ = π/2 (inner race)
     ///   or 3π/2 (outer race).
     ///
     /// t is found by bisection on the exact, monotone shaft angle, so the
@@ -197,22 +200,31 @@ impl BearingModel {
         let (k, base, spacing) = match fault.kind {
             FaultKind::None => return Vec::new(),
             FaultKind::Outer => (orders.ftf, fault.centre_angle_rad, step),
-            FaultKind::Inner if physical => (orders.inner_relative(), -fault.centre_angle_rad, step),
+            FaultKind::Inner if physical => {
+                (orders.inner_relative(), -fault.centre_angle_rad, step)
+            }
             FaultKind::Inner => (orders.inner_relative(), fault.centre_angle_rad, step),
-            FaultKind::Roller => (orders.bsf, fault.centre_angle_rad + 0.5 * PI, PI),
+            FaultKind::Roller => (orders.bsf, 0.5 * PI - fault.centre_angle_rad, PI),
         };
         let label = |n: i64| -> (usize, PassageContact) {
             match fault.kind {
                 FaultKind::Roller if n.rem_euclid(2) == 0 => (1, PassageContact::InnerRace),
                 FaultKind::Roller => (1, PassageContact::OuterRace),
-                FaultKind::Inner if physical => {
-                    (n.rem_euclid(n0 as i64) as usize + 1, PassageContact::InnerRace)
-                }
-                FaultKind::Inner => ((-n).rem_euclid(n0 as i64) as usize + 1, PassageContact::InnerRace),
-                _ => ((-n).rem_euclid(n0 as i64) as usize + 1, PassageContact::OuterRace),
+                FaultKind::Inner if physical => (
+                    n.rem_euclid(n0 as i64) as usize + 1,
+                    PassageContact::InnerRace,
+                ),
+                FaultKind::Inner => (
+                    (-n).rem_euclid(n0 as i64) as usize + 1,
+                    PassageContact::InnerRace,
+                ),
+                _ => (
+                    (-n).rem_euclid(n0 as i64) as usize + 1,
+                    PassageContact::OuterRace,
+                ),
             }
         };
-        if !(t_end_s > t_start_s) {
+        if t_end_s.is_nan() || t_start_s.is_nan() || t_end_s <= t_start_s {
             return Vec::new();
         }
         let angle = |t: f64| self.speed().state(t).angle_rad;

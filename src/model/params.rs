@@ -111,7 +111,10 @@ fn positive(value: f64, field: &'static str) -> Result<(), ModelError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(invalid(field, format!("must be a positive number (got {value})")))
+        Err(invalid(
+            field,
+            format!("must be a positive number (got {value})"),
+        ))
     }
 }
 
@@ -119,7 +122,10 @@ fn non_negative(value: f64, field: &'static str) -> Result<(), ModelError> {
     if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
-        Err(invalid(field, format!("must be zero or positive (got {value})")))
+        Err(invalid(
+            field,
+            format!("must be zero or positive (got {value})"),
+        ))
     }
 }
 
@@ -152,10 +158,22 @@ impl ModelParams {
         positive(r.outer_ring_mass_kg, "rings.outer_ring_mass_kg")?;
         positive(r.outer_ring_radius_m, "rings.outer_ring_radius_mm")?;
         positive(r.roller_section_radius_m, "rings.roller_section_radius_mm")?;
-        positive(r.inner_ring_stiffness_n_per_m, "rings.inner_ring_stiffness_n_per_m")?;
-        non_negative(r.inner_ring_damping_n_s_per_m, "rings.inner_ring_damping_n_s_per_m")?;
-        positive(r.outer_ring_stiffness_n_per_m, "rings.outer_ring_stiffness_n_per_m")?;
-        non_negative(r.outer_ring_damping_n_s_per_m, "rings.outer_ring_damping_n_s_per_m")?;
+        positive(
+            r.inner_ring_stiffness_n_per_m,
+            "rings.inner_ring_stiffness_n_per_m",
+        )?;
+        non_negative(
+            r.inner_ring_damping_n_s_per_m,
+            "rings.inner_ring_damping_n_s_per_m",
+        )?;
+        positive(
+            r.outer_ring_stiffness_n_per_m,
+            "rings.outer_ring_stiffness_n_per_m",
+        )?;
+        non_negative(
+            r.outer_ring_damping_n_s_per_m,
+            "rings.outer_ring_damping_n_s_per_m",
+        )?;
         if r.inner_ring_radius_m >= r.outer_ring_radius_m {
             return Err(invalid(
                 "rings.inner_ring_radius_mm",
@@ -164,7 +182,8 @@ impl ModelParams {
         }
         // Slack for mm → m rounding when r_g is given as exactly d/2.
         const SECTION_RADIUS_REL_SLACK: f64 = 1e-12;
-        if r.roller_section_radius_m > 0.5 * g.roller_diameter_m * (1.0 + SECTION_RADIUS_REL_SLACK) {
+        if r.roller_section_radius_m > 0.5 * g.roller_diameter_m * (1.0 + SECTION_RADIUS_REL_SLACK)
+        {
             return Err(invalid(
                 "rings.roller_section_radius_mm",
                 "must not exceed the roller radius (geometry.roller_diameter_mm / 2)",
@@ -177,10 +196,19 @@ impl ModelParams {
         non_negative(s.shaft_eccentricity_m, "shaft.shaft_eccentricity_mm")?;
         let b = &self.resonator;
         positive(b.resonator_mass_kg, "resonator.resonator_mass_kg")?;
-        positive(b.resonator_stiffness_n_per_m, "resonator.resonator_stiffness_n_per_m")?;
-        non_negative(b.resonator_damping_n_s_per_m, "resonator.resonator_damping_n_s_per_m")?;
+        positive(
+            b.resonator_stiffness_n_per_m,
+            "resonator.resonator_stiffness_n_per_m",
+        )?;
+        non_negative(
+            b.resonator_damping_n_s_per_m,
+            "resonator.resonator_damping_n_s_per_m",
+        )?;
         let c = &self.contact;
-        positive(c.contact_stiffness_n_per_m_10_9, "contact.contact_stiffness_n_per_m_10_9")?;
+        positive(
+            c.contact_stiffness_n_per_m_10_9,
+            "contact.contact_stiffness_n_per_m_10_9",
+        )?;
         non_negative(c.radial_clearance_m, "contact.radial_clearance_mm")?;
         non_negative(c.half_cone_angle_rad, "contact.half_cone_angle_deg")?;
         if g.contact_angle_rad + c.half_cone_angle_rad >= std::f64::consts::FRAC_PI_2 {
@@ -209,7 +237,10 @@ impl ModelParams {
         let geometry = file.geometry().map_err(ModelError::Bearing)?;
         let rings = file.rings.as_ref().ok_or_else(|| missing("rings"))?;
         let shaft = file.shaft.as_ref().ok_or_else(|| missing("shaft"))?;
-        let resonator = file.resonator.as_ref().ok_or_else(|| missing("resonator"))?;
+        let resonator = file
+            .resonator
+            .as_ref()
+            .ok_or_else(|| missing("resonator"))?;
         let contact = file.contact.as_ref().ok_or_else(|| missing("contact"))?;
         let load = file.load.as_ref().ok_or_else(|| missing("load"))?;
         let params = Self {

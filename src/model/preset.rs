@@ -14,7 +14,13 @@ use super::params::{
 use super::ModelParams;
 
 /// Tables of the `crh-axlebox` preset in file units, each value with its source.
-pub fn crh_axlebox_tables() -> (RingsTable, ShaftTable, ResonatorTable, ContactTable, LoadTable) {
+pub fn crh_axlebox_tables() -> (
+    RingsTable,
+    ShaftTable,
+    ResonatorTable,
+    ContactTable,
+    LoadTable,
+) {
     let rings = RingsTable {
         // Table 1: m1 = 4.63 kg.
         inner_ring_mass_kg: 4.63,

@@ -105,7 +105,7 @@ pub enum FaultKinematics {
     /// The paper's rules, with the exact angle: rollers at γ = k·φ with
     /// k = cage ratio (healthy, outer), ½(1 + d/D cos α) with the inner fault
     /// fixed (Eq. 13), or the roller spin ratio (Eq. 15) with Eq. 14's
-    /// contact phases tested against roller 1's position.
+    /// contact phases tested against roller 1's position γ (+ ψ0).
     Paper,
     /// Rollers always at the cage; an inner fault turns with the shaft;
     /// roller 1 spins at BSF relative to the cage and its defect meets both
