@@ -18,8 +18,8 @@ enum FaultMotion {
     FixedRace { cos_centre: f64, sin_centre: f64 },
     /// Inner-race fault turning with the shaft: θ_c(t) = θ_c0 + φ(t).
     TurningRace { cos_centre0: f64, sin_centre0: f64 },
-    /// Paper's roller rule: roller 1's position γ − ψ0 tested against the
-    /// contact phases π/2 and 3π/2 (Eq. 14).
+    /// Paper's roller rule: the defect direction γ + ψ0, with γ roller 1's
+    /// position, tested against the contact phases π/2 and 3π/2 (Eq. 14).
     RollerPosition { cos_phase0: f64, sin_phase0: f64 },
     /// Physical roller rule: spin angle ψ = ψ0 + BSF·φ tested against both
     /// contact phases.
@@ -226,8 +226,8 @@ impl BearingModel {
                 cos_phase0,
                 sin_phase0,
             } => {
-                // sin(γ − ψ0): cos of the offset from π/2 (and minus that from 3π/2).
-                let s = set.1 * cos_phase0 - set.0 * sin_phase0;
+                // sin(γ + ψ0): cos of the offset from π/2 (and minus that from 3π/2).
+                let s = set.1 * cos_phase0 + set.0 * sin_phase0;
                 roller_depth(s, &g)
             }
             FaultMotion::RollerSpin {
