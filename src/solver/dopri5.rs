@@ -294,6 +294,9 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
             let h_try = self.h_next.min(p.max_step_s).max(h_floor);
             let t_b = grid.step_end(self.t_a, self.t_a + h_try, LAST_STEP_STRETCH);
             let h = t_b - self.t_a;
+            // Compare the request, not t_b − t_a, which rounding can leave
+            // a hair above the floor forever.
+            let at_floor = h_try <= h_floor || h <= h_floor;
             stages(
                 system,
                 self.t_a,
@@ -309,7 +312,7 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 // where f blows up. Shrink hard; only when even the smallest
                 // step fails is it divergence.
                 tally.reject(6);
-                if h <= h_floor {
+                if at_floor {
                     check_state(t_b, &self.y_b, self.runaway_bound)?;
                     // State finite but the estimate not: report the estimate.
                     let (component, value) = self
@@ -346,7 +349,7 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 return Ok(());
             }
             tally.reject(6);
-            if h <= h_floor {
+            if at_floor {
                 return Err(SolverError::StepUnderflow {
                     time_s: self.t_a,
                     step_s: h / (err_ratio / SAFETY).min(1.0 / MIN_RATIO),

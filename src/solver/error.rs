@@ -9,7 +9,7 @@ pub enum SolverError<E> {
     Invalid { field: &'static str, rule: String },
     /// The state went non-finite or beyond the runaway bound.
     #[error(
-        "solver: integration diverged at t = {time_s:.9} s: state component {component} = {value:e}"
+        "solver: integration diverged at t = {time_s:.9} s: state component {component} = {value:.6e}"
     )]
     Diverged {
         /// End of the first step whose state is non-finite or out of bounds, s.
@@ -21,8 +21,8 @@ pub enum SolverError<E> {
     },
     /// The adaptive controller asked for a step below the smallest usable one.
     #[error(
-        "solver: step size underflow at t = {time_s:.9} s: step {step_s:e} s would be below the \
-         smallest usable step {min_step_s:e} s (the error estimate stays above tolerance; \
+        "solver: step size underflow at t = {time_s:.9} s: step {step_s:.3e} s would be below the \
+         smallest usable step {min_step_s:.3e} s (the error estimate stays above tolerance; \
          a discontinuity the integrator cannot step across?)"
     )]
     StepUnderflow {

@@ -156,7 +156,7 @@ pub(crate) fn check_dopri<const N: usize, E>(
     initial_step_s: Option<f64>,
     min_step_s: f64,
 ) -> Result<DopriParams<N>, SolverError<E>> {
-    if !(rtol >= MIN_RTOL && rtol < 1.0) {
+    if !(MIN_RTOL..1.0).contains(&rtol) {
         return Err(SolverError::invalid(
             "rtol",
             format!("must lie in [{MIN_RTOL:e}, 1) (got {rtol})"),
@@ -181,8 +181,8 @@ pub(crate) fn check_dopri<const N: usize, E>(
             format!("component {i} must be positive and finite (got {a})"),
         ));
     }
-    // max_step_s may be +inf (no limit).
-    if !(max_step_s > 0.0) {
+    // max_step_s may be +inf (no limit); NaN is rejected.
+    if max_step_s.is_nan() || max_step_s <= 0.0 {
         return Err(SolverError::invalid(
             "max_step_s",
             format!("must be positive (got {max_step_s} s)"),

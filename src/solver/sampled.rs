@@ -203,7 +203,7 @@ pub(crate) fn check_state<const N: usize, E>(
         .iter()
         .copied()
         .enumerate()
-        .find(|(_, v)| !(v.abs() <= bound))
+        .find(|(_, v)| v.is_nan() || v.abs() > bound)
         .unwrap_or((0, f64::NAN));
     Err(SolverError::Diverged {
         time_s: t_s,
