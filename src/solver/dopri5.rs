@@ -232,7 +232,8 @@ pub(crate) struct Dopri5Stepper<const N: usize> {
     k: [[f64; N]; 7],
     y_err: [f64; N],
     h_next: f64,
-    prev_err: f64,
+    /// (previous accepted error)^β, cached for the PI term.
+    prev_err_pow: f64,
     /// The previous trial was rejected: do not grow the step right after.
     after_reject: bool,
     dense: Dopri5Dense<N>,
@@ -267,7 +268,7 @@ impl<const N: usize> Dopri5Stepper<N> {
             k,
             y_err: [0.0; N],
             h_next,
-            prev_err: MIN_PREV_ERR,
+            prev_err_pow: MIN_PREV_ERR.powf(BETA),
             after_reject: false,
             dense: Dopri5Dense::new(y0, y0, &[[0.0; N]; 7], 0.0),
             dense_ready: false,
@@ -335,13 +336,13 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
             let err_ratio = err.powf(ALPHA);
             if err <= 1.0 {
                 check_state(t_b, &self.y_b, self.runaway_bound)?;
-                let fac = (err_ratio / self.prev_err.powf(BETA) / SAFETY)
+                let fac = (err_ratio / self.prev_err_pow / SAFETY)
                     .clamp(1.0 / MAX_RATIO, 1.0 / MIN_RATIO);
                 let mut h_new = h / fac;
                 if self.after_reject {
                     h_new = h_new.min(h);
                 }
-                self.prev_err = err.max(MIN_PREV_ERR);
+                self.prev_err_pow = err.max(MIN_PREV_ERR).powf(BETA);
                 self.after_reject = false;
                 self.h_next = h_new;
                 self.t_b = t_b;

@@ -21,7 +21,8 @@ pub fn rk4_step<S: OdeSystem<N>, const N: usize>(
     k1: &[f64; N],
 ) -> [f64; N] {
     let mut y_end = [0.0; N];
-    step_between(system, t_s, t_s + h_s, y, k1, &mut y_end);
+    let mut scratch = [[0.0; N]; 4];
+    step_between(system, t_s, t_s + h_s, y, k1, &mut y_end, &mut scratch);
     y_end
 }
 
@@ -35,26 +36,24 @@ fn step_between<S: OdeSystem<N>, const N: usize>(
     y: &[f64; N],
     k1: &[f64; N],
     y_end: &mut [f64; N],
+    scratch: &mut [[f64; N]; 4],
 ) {
     let h = t_b - t_a;
     let half = 0.5 * h;
     let t_mid = t_a + half;
-    let mut stage = [0.0; N];
-    let mut k2 = [0.0; N];
-    let mut k3 = [0.0; N];
-    let mut k4 = [0.0; N];
+    let [stage, k2, k3, k4] = scratch;
     for i in 0..N {
         stage[i] = y[i] + half * k1[i];
     }
-    system.rhs(t_mid, &stage, &mut k2);
+    system.rhs(t_mid, stage, k2);
     for i in 0..N {
         stage[i] = y[i] + half * k2[i];
     }
-    system.rhs(t_mid, &stage, &mut k3);
+    system.rhs(t_mid, stage, k3);
     for i in 0..N {
         stage[i] = y[i] + h * k3[i];
     }
-    system.rhs(t_b, &stage, &mut k4);
+    system.rhs(t_b, stage, k4);
     let sixth = h / 6.0;
     for i in 0..N {
         y_end[i] = y[i] + sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
@@ -63,6 +62,9 @@ fn step_between<S: OdeSystem<N>, const N: usize>(
 
 /// RK4 on the fixed grid t₀ + j·h, with step ends snapped onto nearby sample
 /// times and the last step shortened to end on the last sample.
+///
+/// The two step ends live in a double buffer whose roles swap each step, so
+/// advancing copies no state.
 pub(crate) struct Rk4Stepper<const N: usize> {
     step_s: f64,
     t0_s: f64,
@@ -70,11 +72,13 @@ pub(crate) struct Rk4Stepper<const N: usize> {
     next_node: u64,
     runaway_bound: f64,
     t_a: f64,
-    y_a: [f64; N],
-    f_a: [f64; N],
     t_b: f64,
-    y_b: [f64; N],
-    f_b: [f64; N],
+    /// States at the two ends; `end` indexes the step end.
+    y: [[f64; N]; 2],
+    /// Derivatives at the two ends.
+    f: [[f64; N]; 2],
+    end: usize,
+    scratch: [[f64; N]; 4],
 }
 
 impl<const N: usize> Rk4Stepper<N> {
@@ -92,12 +96,23 @@ impl<const N: usize> Rk4Stepper<N> {
             next_node: 1,
             runaway_bound,
             t_a: t0_s,
-            y_a: *y0,
-            f_a: *f0,
             t_b: t0_s,
-            y_b: *y0,
-            f_b: *f0,
+            y: [*y0; 2],
+            f: [*f0; 2],
+            end: 1,
+            scratch: [[0.0; N]; 4],
         }
+    }
+}
+
+/// (start, end) of a double buffer: shared start, mutable end.
+#[inline]
+fn split<const N: usize>(buf: &mut [[f64; N]; 2], end: usize) -> (&[f64; N], &mut [f64; N]) {
+    let [first, second] = buf;
+    if end == 1 {
+        (first, second)
+    } else {
+        (second, first)
     }
 }
 
@@ -110,24 +125,18 @@ impl<const N: usize> Stepper<N> for Rk4Stepper<N> {
         tally: &mut Tally,
     ) -> Result<(), SolverError<E>> {
         self.t_a = self.t_b;
-        self.y_a = self.y_b;
-        self.f_a = self.f_b;
+        self.end ^= 1;
         // Nodes are t0 + j·h, never a running sum, so 3.84 M steps do not
         // drift by accumulated rounding.
         let node = self.t0_s + self.next_node as f64 * self.step_s;
         self.next_node += 1;
         self.t_b = grid.step_end(self.t_a, node, SNAP_FRACTION);
-        step_between(
-            system,
-            self.t_a,
-            self.t_b,
-            &self.y_a,
-            &self.f_a,
-            &mut self.y_b,
-        );
-        check_state(self.t_b, &self.y_b, self.runaway_bound)?;
+        let (y_a, y_b) = split(&mut self.y, self.end);
+        let (f_a, f_b) = split(&mut self.f, self.end);
+        step_between(system, self.t_a, self.t_b, y_a, f_a, y_b, &mut self.scratch);
+        check_state(self.t_b, y_b, self.runaway_bound)?;
         // The end derivative is the next step's k1 and the Hermite slope.
-        system.rhs(self.t_b, &self.y_b, &mut self.f_b);
+        system.rhs(self.t_b, y_b, f_b);
         tally.accept(self.t_b - self.t_a, 4);
         Ok(())
     }
@@ -137,13 +146,16 @@ impl<const N: usize> Stepper<N> for Rk4Stepper<N> {
     }
 
     fn end(&self) -> (&[f64; N], &[f64; N]) {
-        (&self.y_b, &self.f_b)
+        (&self.y[self.end], &self.f[self.end])
     }
 
     #[inline]
     fn interpolate(&mut self, t_s: f64, out: &mut [f64; N]) {
         let h = self.t_b - self.t_a;
         let theta = (t_s - self.t_a) / h;
-        hermite_cubic(&self.y_a, &self.f_a, &self.y_b, &self.f_b, h, theta, out);
+        let (a, b) = (self.end ^ 1, self.end);
+        hermite_cubic(
+            &self.y[a], &self.f[a], &self.y[b], &self.f[b], h, theta, out,
+        );
     }
 }

@@ -157,9 +157,11 @@ impl Grid {
         if t_b + stretch * h >= self.t_last_s {
             return self.t_last_s;
         }
-        let k = ((t_b - self.t0_s) * self.fs_hz).round();
-        if k >= 0.0 && (k as usize) < self.n_samples {
-            let t_k = self.time(k as usize);
+        // Nearest index by truncation of x + ½ (x > 0 here: t_b > t_a ≥ t₀);
+        // `round` is a libm call on baseline x86-64, this one instruction.
+        let k = ((t_b - self.t0_s) * self.fs_hz + 0.5) as usize;
+        if k < self.n_samples {
+            let t_k = self.time(k);
             if t_k > t_a && (t_k - t_b).abs() <= SNAP_FRACTION * h {
                 return t_k;
             }
@@ -194,9 +196,19 @@ pub(crate) fn check_state<const N: usize, E>(
     y: &[f64; N],
     bound: f64,
 ) -> Result<(), SolverError<E>> {
-    // One branch-free pass in the common case; NaN fails `<=`.
-    let all_ok = y.iter().fold(true, |ok, v| ok & (v.abs() <= bound));
-    if all_ok {
+    // Fast path, run every step: Σ|yᵢ| ≤ bound implies every |yᵢ| ≤ bound,
+    // and NaN or ±inf anywhere makes the sum fail `<=`. Four partial sums
+    // keep the adds independent so they vectorise. Only when the sum is over
+    // (divergence, or a state whose components are merely large together)
+    // does the exact per-component scan run.
+    let mut partial = [0.0f64; 4];
+    for (i, v) in y.iter().enumerate() {
+        partial[i % 4] += v.abs();
+    }
+    if (partial[0] + partial[1]) + (partial[2] + partial[3]) <= bound {
+        return Ok(());
+    }
+    if y.iter().all(|v| v.abs() <= bound) {
         return Ok(());
     }
     let (component, value) = y
@@ -295,10 +307,11 @@ where
     let mut k = 0;
     // Before the first step the stepper's "current step" is the point t₀,
     // so sample 0 takes the reuse branch.
+    // The next sample's time, recomputed from k only when k moves.
+    let mut t_s = grid.time(0);
     loop {
         let t_b = stepper.t_b();
         while k < grid.n_samples {
-            let t_s = grid.time(k);
             if t_s > t_b {
                 break;
             }
@@ -323,6 +336,7 @@ where
             };
             on_sample(sample).map_err(SolverError::Sink)?;
             k += 1;
+            t_s = grid.time(k);
         }
         if k == grid.n_samples {
             return Ok(());
