@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 
 pub mod bearing;
+pub mod diagnosis;
 mod error;
 pub mod io;
 pub mod model;

@@ -1,0 +1,136 @@
+//! Locating a fault family's harmonics and measuring their significance.
+//!
+//! Significance: the peak bin's amplitude over the median amplitude of the
+//! neighbouring bins (outside the search window). Where only noise is
+//! present, bin amplitudes of a Hann-windowed spectrum are Rayleigh
+//! distributed, so P(A > a) = 2^(−(a/median)²); over a window of n
+//! independent bins (Hann's equivalent noise bandwidth is 1.5 bins) the
+//! chance that noise alone gives the largest peak is ≈ n·2^(−(a/median)²).
+//!
+//! # References
+//! - F. J. Harris, *On the use of windows for harmonic analysis with the
+//!   discrete Fourier transform*, Proc. IEEE 66 (1978) 51–83 (Hann ENBW).
+
+use crate::signal::OrderSpectrum;
+
+use super::{DiagnosisOptions, FaultFinding, FaultKind};
+
+/// Hann window equivalent noise bandwidth, bins (Harris 1978, Table 1).
+const HANN_ENBW_BINS: f64 = 1.5;
+
+/// Floor window half-width, at least this many bins each side: enough for
+/// a stable median (≥ 50 bins in all) once the search window is cut out.
+const FLOOR_MIN_BINS: f64 = 40.0;
+
+/// Floor window half-width as a fraction of the expected order: wide
+/// enough to reach past the search window, narrow enough to stay inside
+/// one family's neighbourhood. Shaft-order sidebands of an inner-race
+/// fault (±1 order) may fall inside it, but they are a few bins among
+/// ≥ 80, which the median ignores.
+const FLOOR_HALFWIDTH_FRACTION: f64 = 0.1;
+
+/// Smallest false-alarm probability reported: below it the number only
+/// says "far beyond noise".
+const MIN_PROBABILITY: f64 = 1e-30;
+
+/// One harmonic as found.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct HarmonicPeak {
+    /// Harmonic number.
+    pub k: usize,
+    /// k × the family's theoretical order.
+    pub expected_order: f64,
+    /// Interpolated order of the largest peak in the search window.
+    pub found_order: f64,
+    /// (found − expected)/expected.
+    pub rel_error: f64,
+    /// Interpolated amplitude (the paper's ACSF), spectrum units.
+    pub amplitude: f64,
+    /// Peak bin over the local noise floor (median), dB.
+    pub snr_db: f64,
+    /// Chance that noise alone gives a peak this large in the window.
+    pub false_alarm_probability: f64,
+    /// `false_alarm_probability` ≤ the significance level.
+    pub significant: bool,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mid = v.len() / 2;
+    let (_, m, _) = v.select_nth_unstable_by(mid, f64::total_cmp);
+    *m
+}
+
+/// Searches harmonics k = 1..=`opts.harmonics` of `theory_order`.
+pub fn find_harmonics(
+    spectrum: &OrderSpectrum,
+    kind: FaultKind,
+    theory_order: f64,
+    opts: &DiagnosisOptions,
+) -> FaultFinding {
+    let res = spectrum.resolution_orders;
+    let a = &spectrum.amplitude;
+    let last = a.len().saturating_sub(2);
+    let mut harmonics = Vec::with_capacity(opts.harmonics);
+    for k in 1..=opts.harmonics {
+        let expected = k as f64 * theory_order;
+        let half = (opts.min_search_bins * res).max(opts.slip_fraction * expected);
+        let lo = spectrum.bin_of(expected - half).max(1);
+        let hi = spectrum.bin_of(expected + half).min(last);
+        // Largest interior local maximum; a window sitting on a neighbour's
+        // flank falls back to its largest bin.
+        let mut best: Option<usize> = None;
+        for b in lo..=hi {
+            let local_max = a[b] >= a[b - 1] && a[b] >= a[b + 1];
+            if local_max && best.is_none_or(|c| a[b] > a[c]) {
+                best = Some(b);
+            }
+        }
+        let bin = best.unwrap_or_else(|| {
+            (lo..=hi)
+                .max_by(|&x, &y| a[x].total_cmp(&a[y]))
+                .unwrap_or(lo)
+        });
+        let peak = spectrum.refine(bin);
+        let floor_half = (FLOOR_MIN_BINS * res).max(FLOOR_HALFWIDTH_FRACTION * expected);
+        let (f_lo, f_hi) = (
+            spectrum.bin_of(expected - floor_half - half).max(1),
+            spectrum.bin_of(expected + floor_half + half).min(last + 1),
+        );
+        let floor = median(
+            (f_lo..=f_hi)
+                .filter(|&b| b + 2 < lo || b > hi + 2)
+                .map(|b| a[b])
+                .collect(),
+        );
+        let ratio = if floor > 0.0 { a[bin] / floor } else { 0.0 };
+        let independent = ((hi + 1 - lo) as f64 / HANN_ENBW_BINS).max(1.0);
+        let p = (independent * (-(ratio * ratio)).exp2()).clamp(MIN_PROBABILITY, 1.0);
+        harmonics.push(HarmonicPeak {
+            k,
+            expected_order: expected,
+            found_order: peak.order,
+            rel_error: (peak.order - expected) / expected,
+            amplitude: peak.amplitude,
+            snr_db: if ratio > 0.0 {
+                20.0 * ratio.log10()
+            } else {
+                f64::NEG_INFINITY
+            },
+            false_alarm_probability: p,
+            significant: p <= opts.harmonic_alpha,
+        });
+    }
+    let evidence = harmonics
+        .iter()
+        .map(|h| -h.false_alarm_probability.log10())
+        .sum();
+    FaultFinding {
+        kind,
+        theory_order,
+        harmonics,
+        evidence,
+    }
+}

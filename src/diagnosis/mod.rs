@@ -1,0 +1,167 @@
+//! Fault verdicts from an order spectrum: harmonics of each fault family
+//! located, their significance over the local noise floor measured, and a
+//! family named only when its lines are significant *and* the band signal
+//! is impulsive.
+//!
+//! Why not peak position alone: after the local z-score (Eqs. 17–19) a
+//! healthy bearing also shows a line at BPFO, from rollers passing the
+//! load zone (varying compliance; NOTES.md, last section). That line comes
+//! from a smooth, deterministic modulation, while a local fault produces
+//! impacts. The verdict therefore also requires the z-scored band signal to
+//! be impulsive (its squared-envelope kurtosis above what any amplitude
+//! modulated Gaussian noise can reach), and optionally a minimum absolute
+//! band level. `docs/analysis.md` explains the rules and their numbers.
+
+mod harmonics;
+mod verdict;
+
+pub use harmonics::{find_harmonics, HarmonicPeak};
+pub use verdict::{diagnose, Diagnosis, Evidence};
+
+use crate::signal::AnalysisError;
+
+/// A bearing fault family, or none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FaultKind {
+    /// Outer race (BPFO).
+    Outer,
+    /// Inner race (BPFI).
+    Inner,
+    /// Rolling element (BSF; a defect striking both races shows at 2×BSF,
+    /// which is harmonic k = 2 of this family).
+    Roller,
+    /// No fault.
+    None,
+}
+
+impl FaultKind {
+    /// The three fault families searched.
+    pub const FAULTS: [FaultKind; 3] = [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller];
+
+    /// Lower-case name, as in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            FaultKind::Outer => "outer",
+            FaultKind::Inner => "inner",
+            FaultKind::Roller => "roller",
+            FaultKind::None => "none",
+        }
+    }
+}
+
+/// One fault family's harmonics as found in a spectrum.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FaultFinding {
+    /// Family.
+    pub kind: FaultKind,
+    /// Its theoretical fundamental order (BPFO, BPFI or BSF).
+    pub theory_order: f64,
+    /// Harmonics k = 1, 2, ….
+    pub harmonics: Vec<HarmonicPeak>,
+    /// −log10 of the family's joint false-alarm probability (the product
+    /// over its harmonics): 0 for pure noise, larger is stronger.
+    pub evidence: f64,
+}
+
+/// Half-width of a harmonic's search window as a fraction of its expected
+/// order. Rolling bearings slip: the measured fault orders of real
+/// bearings typically differ from kinematic theory by up to 1–2 %
+/// (Randall & Antoni, MSSP 25 (2011) 485–520, Sec. 2.1). 1 % keeps the
+/// windows of neighbouring families apart for the bearings we ship (the
+/// closest pair, CWRU 2×BPFO = 7.170 and 3×BSF = 7.070, are 1.4 % apart).
+pub const DEFAULT_SLIP_FRACTION: f64 = 0.01;
+
+/// The search window is never narrower than this many resolution bins
+/// each side: a line falls within ±0.5 bin of its nearest bin, and the
+/// Hann main lobe is ±2 bins.
+pub const DEFAULT_MIN_SEARCH_BINS: f64 = 3.0;
+
+/// Probability that noise alone produces a peak this large in a search
+/// window, below which a harmonic is called significant. 1e-3 over the
+/// 3 × 3 windows of an analysis gives < 1 % chance of any false line.
+pub const DEFAULT_HARMONIC_ALPHA: f64 = 1e-3;
+
+/// Joint evidence (−log10 of the product of the harmonics' false-alarm
+/// probabilities) a family needs: 5, i.e. 1e-5, e.g. one harmonic 15 dB
+/// over the floor or two at 12 dB.
+pub const DEFAULT_MIN_EVIDENCE: f64 = 5.0;
+
+/// Least kurtosis of the z-scored squared envelope (E[e²]/E[e]² − 2 with
+/// e = |x + jHx|²) for the band to count as impulsive. Gaussian noise gives
+/// 0, a constant tone −1; Gaussian noise amplitude-modulated by 1 + m·cos
+/// gives 2(1 + 3m² + 3m⁴/8)/(1 + m²/2)² − 2 ≤ 1.89 (m = 1). Fault impacts
+/// exceed that; the rollers' smooth load-zone modulation of a healthy
+/// bearing does not.
+pub const DEFAULT_MIN_IMPULSIVENESS: f64 = 2.0;
+
+/// Peak search and verdict rules.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct DiagnosisOptions {
+    /// Harmonics searched per family.
+    pub harmonics: usize,
+    /// See [`DEFAULT_SLIP_FRACTION`].
+    pub slip_fraction: f64,
+    /// See [`DEFAULT_MIN_SEARCH_BINS`].
+    pub min_search_bins: f64,
+    /// See [`DEFAULT_HARMONIC_ALPHA`].
+    pub harmonic_alpha: f64,
+    /// See [`DEFAULT_MIN_EVIDENCE`].
+    pub min_evidence: f64,
+    /// See [`DEFAULT_MIN_IMPULSIVENESS`].
+    pub min_impulsiveness: f64,
+    /// Least RMS of the band-passed signal (input units) for any fault
+    /// verdict; `None` applies no level gate. Only the user knows what a
+    /// healthy level is for a given machine and sensor.
+    pub min_band_rms: Option<f64>,
+}
+
+impl Default for DiagnosisOptions {
+    fn default() -> Self {
+        Self {
+            harmonics: 3,
+            slip_fraction: DEFAULT_SLIP_FRACTION,
+            min_search_bins: DEFAULT_MIN_SEARCH_BINS,
+            harmonic_alpha: DEFAULT_HARMONIC_ALPHA,
+            min_evidence: DEFAULT_MIN_EVIDENCE,
+            min_impulsiveness: DEFAULT_MIN_IMPULSIVENESS,
+            min_band_rms: None,
+        }
+    }
+}
+
+impl DiagnosisOptions {
+    /// Checks every field's rule.
+    pub fn validate(&self) -> Result<(), AnalysisError> {
+        let bad = |field, rule: &str| {
+            Err(AnalysisError::Option {
+                field,
+                rule: rule.into(),
+            })
+        };
+        if !(1..=10).contains(&self.harmonics) {
+            return bad("harmonics", "must be between 1 and 10");
+        }
+        if !(self.slip_fraction >= 0.0 && self.slip_fraction < 0.2) {
+            return bad("slip_fraction", "must be in [0, 0.2)");
+        }
+        if !(self.min_search_bins >= 1.0 && self.min_search_bins.is_finite()) {
+            return bad("min_search_bins", "must be at least 1");
+        }
+        if !(self.harmonic_alpha > 0.0 && self.harmonic_alpha < 1.0) {
+            return bad("harmonic_alpha", "must lie strictly between 0 and 1");
+        }
+        if !(self.min_evidence.is_finite() && self.min_evidence >= 0.0) {
+            return bad("min_evidence", "must be a non-negative number");
+        }
+        if !self.min_impulsiveness.is_finite() {
+            return bad("min_impulsiveness", "must be a finite number");
+        }
+        if let Some(r) = self.min_band_rms {
+            if !(r.is_finite() && r >= 0.0) {
+                return bad("min_band_rms", "must be a non-negative number");
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,190 @@
+//! Linear-phase FIR band-pass filter designed by the window method and
+//! applied without delay.
+//!
+//! The design is the textbook windowed ideal band-pass (difference of two
+//! sinc low-passes) times a Hamming window, scaled to unit gain at the
+//! centre of the pass band: the same definition as SciPy's
+//! `firwin(numtaps, [lo, hi], pass_zero=False, fs=fs)`. Applying an
+//! odd-length symmetric filter and dropping its (L − 1)/2-sample delay is
+//! SciPy's `convolve(x, h, mode="same")`; both are checked against SciPy
+//! in `tests/signal_golden.rs`.
+//!
+//! # References
+//! - A. V. Oppenheim, R. W. Schafer, *Discrete-Time Signal Processing*,
+//!   3rd ed., Sec. 7.5 (window method, Hamming window).
+
+use rustfft::num_complex::Complex;
+
+use super::fft::{smooth_len, Planner};
+use super::AnalysisError;
+
+/// Taps per (sampling rate / band width): a Hamming window's transition band
+/// is ≈ 3.3·fs/L wide, so 4·fs/B keeps each transition under the band width
+/// itself and the pass band recognisable even for narrow bands.
+pub const TAPS_PER_RELATIVE_BANDWIDTH: f64 = 4.0;
+
+/// Fewest taps we design: below this a band-pass has no stop band at all.
+pub const MIN_TAPS: usize = 31;
+
+/// A designed band-pass filter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandPass {
+    /// Lower edge (−6 dB), Hz.
+    pub lo_hz: f64,
+    /// Upper edge (−6 dB), Hz.
+    pub hi_hz: f64,
+    /// Symmetric taps, odd length.
+    pub taps: Vec<f64>,
+}
+
+fn sinc(x: f64) -> f64 {
+    if x == 0.0 {
+        1.0
+    } else {
+        let px = std::f64::consts::PI * x;
+        px.sin() / px
+    }
+}
+
+impl BandPass {
+    /// Designs the filter with an explicit odd number of taps.
+    pub fn with_taps(
+        lo_hz: f64,
+        hi_hz: f64,
+        fs_hz: f64,
+        taps: usize,
+    ) -> Result<Self, AnalysisError> {
+        let nyquist_hz = 0.5 * fs_hz;
+        if !(lo_hz.is_finite() && hi_hz.is_finite() && 0.0 < lo_hz && lo_hz < hi_hz) {
+            return Err(AnalysisError::Band {
+                lo_hz,
+                hi_hz,
+                rule: "needs 0 < LO < HI".into(),
+            });
+        }
+        if hi_hz >= nyquist_hz {
+            return Err(AnalysisError::Band {
+                lo_hz,
+                hi_hz,
+                rule: format!("HI must be below the Nyquist frequency {nyquist_hz} Hz"),
+            });
+        }
+        if taps % 2 == 0 || taps < 3 {
+            return Err(AnalysisError::Band {
+                lo_hz,
+                hi_hz,
+                rule: format!("a band-pass needs an odd number of taps ≥ 3, not {taps}"),
+            });
+        }
+        let (left, right) = (lo_hz / nyquist_hz, hi_hz / nyquist_hz);
+        let centre = 0.5 * (taps as f64 - 1.0);
+        let mut h: Vec<f64> = (0..taps)
+            .map(|n| {
+                let m = n as f64 - centre;
+                let ideal = right * sinc(right * m) - left * sinc(left * m);
+                let hamming =
+                    0.54 - 0.46 * (std::f64::consts::TAU * n as f64 / (taps as f64 - 1.0)).cos();
+                ideal * hamming
+            })
+            .collect();
+        // Unit gain at the pass band's centre frequency.
+        let f_mid = 0.5 * (left + right);
+        let gain: f64 = h
+            .iter()
+            .enumerate()
+            .map(|(n, &v)| v * (std::f64::consts::PI * (n as f64 - centre) * f_mid).cos())
+            .sum();
+        h.iter_mut().for_each(|v| *v /= gain);
+        Ok(Self {
+            lo_hz,
+            hi_hz,
+            taps: h,
+        })
+    }
+
+    /// Designs the filter with [`TAPS_PER_RELATIVE_BANDWIDTH`]·fs/B taps
+    /// (odd, at least [`MIN_TAPS`]).
+    pub fn new(lo_hz: f64, hi_hz: f64, fs_hz: f64) -> Result<Self, AnalysisError> {
+        let width = (hi_hz - lo_hz).max(f64::MIN_POSITIVE);
+        let mut taps = ((TAPS_PER_RELATIVE_BANDWIDTH * fs_hz / width).ceil() as usize)
+            .max(MIN_TAPS)
+            .min(1 << 16);
+        if taps % 2 == 0 {
+            taps += 1;
+        }
+        Self::with_taps(lo_hz, hi_hz, fs_hz, taps)
+    }
+
+    /// Filters `x` with the delay removed (output aligned with input, same
+    /// length), by FFT convolution zero-padded so nothing wraps around.
+    pub fn apply(&self, x: &[f64], planner: &mut Planner) -> Vec<f64> {
+        let l = self.taps.len();
+        let n = smooth_len(x.len() + l - 1);
+        let mut xs = planner.real_spectrum(x, n);
+        let hs = planner.real_spectrum(&self.taps, n);
+        for (a, b) in xs.iter_mut().zip(&hs) {
+            *a *= *b;
+        }
+        let full = planner.real_signal(&mut xs, n);
+        let delay = (l - 1) / 2;
+        full[delay..delay + x.len()].to_vec()
+    }
+
+    /// Gain |H(f)| at `f_hz` for a sampling rate `fs_hz`.
+    pub fn gain(&self, f_hz: f64, fs_hz: f64) -> f64 {
+        let w = std::f64::consts::TAU * f_hz / fs_hz;
+        let s: Complex<f64> = self
+            .taps
+            .iter()
+            .enumerate()
+            .map(|(n, &h)| Complex::from_polar(h, -w * n as f64))
+            .sum();
+        s.norm()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Windowed-sinc gain at the band centre is 1 by construction; a Hamming
+    /// design's pass-band ripple is ~0.02 dB, its stop band below −50 dB.
+    const PASS_GAIN_TOL: f64 = 0.01;
+    const STOP_GAIN_MAX: f64 = 0.01;
+
+    #[test]
+    fn pass_and_stop_band() {
+        let fs = 12_000.0;
+        let bp = BandPass::new(2_000.0, 4_000.0, fs).unwrap();
+        assert!((bp.gain(3_000.0, fs) - 1.0).abs() < 1e-12);
+        assert!((bp.gain(2_600.0, fs) - 1.0).abs() < PASS_GAIN_TOL);
+        assert!(bp.gain(500.0, fs) < STOP_GAIN_MAX);
+        assert!(bp.gain(5_500.0, fs) < STOP_GAIN_MAX);
+        assert!((bp.gain(2_000.0, fs) - 0.5).abs() < 0.02, "−6 dB at the edge");
+    }
+
+    #[test]
+    fn apply_matches_direct_convolution() {
+        let bp = BandPass::with_taps(1_000.0, 2_000.0, 8_000.0, 11).unwrap();
+        let x: Vec<f64> = (0..50).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let y = bp.apply(&x, &mut Planner::new());
+        let d = 5;
+        for (n, &yn) in y.iter().enumerate() {
+            let direct: f64 = (0..11)
+                .filter_map(|k| {
+                    let i = n as isize + d - k as isize;
+                    (0..50).contains(&i).then(|| bp.taps[k] * x[i as usize])
+                })
+                .sum();
+            assert!((yn - direct).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn bad_bands_are_refused() {
+        assert!(BandPass::new(3_000.0, 2_000.0, 12_000.0).is_err());
+        assert!(BandPass::new(0.0, 2_000.0, 12_000.0).is_err());
+        assert!(BandPass::new(1_000.0, 6_000.0, 12_000.0).is_err());
+        assert!(BandPass::with_taps(1_000.0, 2_000.0, 12_000.0, 10).is_err());
+    }
+}

@@ -1,0 +1,310 @@
+//! Fast kurtogram: spectral kurtosis on a dyadic tree of decimated
+//! quasi-analytic filters, to find the resonance band fault impacts excite.
+//!
+//! Each node holds a complex band signal at a decimated rate r covering a
+//! band of width r/2. Two complex filters (a real low-pass prototype
+//! modulated to r/8 and 3r/8) split it into its lower and upper halves,
+//! each decimated by 2; the upper half is shifted by r/4 (a (−1)ⁿ
+//! modulation after decimation) so every child again covers [0, r'/2] of
+//! its own rate in increasing frequency order. Level k thus holds 2ᵏ bands
+//! of width fs/2^(k+1) at a total cost of O(N·taps) per level, not per band.
+//! The kurtosis of a complex band signal c is E|c|⁴/(E|c|²)² − 2, zero for
+//! circular Gaussian noise. Only the dyadic levels are computed (Antoni's
+//! 1/3-levels are not).
+//!
+//! # References
+//! - J. Antoni, *Fast computation of the kurtogram for the detection of
+//!   transient faults*, MSSP 21 (2007) 108–124, Sec. 3 (tree of
+//!   quasi-analytic filters h0, h1 with decimation by 2).
+//! - J. Antoni, R. B. Randall, *The spectral kurtosis: application to the
+//!   vibratory surveillance and diagnostics of rotating machines*, MSSP 20
+//!   (2006) 308–331 (complex kurtosis, its value for noise).
+
+use rustfft::num_complex::Complex;
+
+/// Taps of the prototype half-band low-pass. Antoni (2007) uses 16; an odd
+/// length keeps it symmetric. Longer filters separate neighbouring bands
+/// better but cost proportionally.
+const PROTOTYPE_TAPS: usize = 25;
+
+/// Fewest samples a node may hold for its kurtosis to be estimated: the
+/// estimator's standard deviation for Gaussian noise is ≈ 2/√n, so 2048
+/// samples keep it near 0.04, well below the values impacts produce (≥ 1).
+const MIN_NODE_SAMPLES: usize = 2048;
+
+/// Limits of the search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KurtogramLimits {
+    /// Narrowest band allowed, Hz: the squared envelope of a band of width B
+    /// only carries modulation frequencies below B.
+    pub min_bandwidth_hz: f64,
+    /// Deepest level computed.
+    pub max_level: usize,
+}
+
+/// Spectral kurtosis of every band of every level.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kurtogram {
+    /// Sampling rate of the analysed signal, Hz.
+    pub fs_hz: f64,
+    /// `kurtosis[k - 1][i]`: level k (2ᵏ bands), band i from low to high.
+    pub kurtosis: Vec<Vec<f64>>,
+    /// Best (level, band index).
+    pub best: (usize, usize),
+}
+
+impl Kurtogram {
+    /// Band `i` of level `k`, Hz.
+    pub fn band_hz(&self, level: usize, index: usize) -> (f64, f64) {
+        let width = 0.5 * self.fs_hz / (1usize << level) as f64;
+        (index as f64 * width, (index + 1) as f64 * width)
+    }
+
+    /// The band with the highest kurtosis, Hz.
+    pub fn best_band_hz(&self) -> (f64, f64) {
+        self.band_hz(self.best.0, self.best.1)
+    }
+
+    /// Kurtosis of the best band.
+    pub fn best_kurtosis(&self) -> f64 {
+        self.kurtosis[self.best.0 - 1][self.best.1]
+    }
+}
+
+struct Bank {
+    lo: Vec<Complex<f64>>,
+    hi: Vec<Complex<f64>>,
+}
+
+impl Bank {
+    fn new() -> Self {
+        // Cutoff r/8 (0.25 of Nyquist): modulated to r/8 and 3r/8 the two
+        // filters meet at −6 dB at r/4 and cover [0, r/2] between them.
+        let proto = prototype_lowpass(PROTOTYPE_TAPS, 0.25);
+        let centre = 0.5 * (PROTOTYPE_TAPS as f64 - 1.0);
+        let modulate = |f: f64| -> Vec<Complex<f64>> {
+            proto
+                .iter()
+                .enumerate()
+                .map(|(n, &h)| {
+                    Complex::from_polar(h, std::f64::consts::TAU * f * (n as f64 - centre))
+                })
+                .collect()
+        };
+        Self {
+            lo: modulate(0.125),
+            hi: modulate(0.375),
+        }
+    }
+}
+
+/// Hamming-windowed sinc low-pass, cutoff `cut` in units of Nyquist, unit DC
+/// gain (SciPy `firwin(taps, cut)`).
+fn prototype_lowpass(taps: usize, cut: f64) -> Vec<f64> {
+    let centre = 0.5 * (taps as f64 - 1.0);
+    let mut h: Vec<f64> = (0..taps)
+        .map(|n| {
+            let m = n as f64 - centre;
+            let x = std::f64::consts::PI * cut * m;
+            let ideal = if m == 0.0 { cut } else { cut * x.sin() / x };
+            ideal * (0.54 - 0.46 * (std::f64::consts::TAU * n as f64 / (taps as f64 - 1.0)).cos())
+        })
+        .collect();
+    let dc: f64 = h.iter().sum();
+    h.iter_mut().for_each(|v| *v /= dc);
+    h
+}
+
+/// Filters by `h` and keeps every second output (valid part only); the
+/// upper child is shifted down by a quarter of the input rate.
+fn split(input: &[Complex<f64>], h: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
+    out.clear();
+    let l = h.len();
+    if input.len() < l {
+        return;
+    }
+    let mut start = l - 1;
+    let mut m = 0usize;
+    while start < input.len() {
+        let mut acc = Complex::new(0.0, 0.0);
+        let window = &input[start + 1 - l..=start];
+        for (hk, xk) in h.iter().zip(window.iter().rev()) {
+            acc += hk * xk;
+        }
+        if shift && m % 2 == 1 {
+            acc = -acc;
+        }
+        out.push(acc);
+        start += 2;
+        m += 1;
+    }
+}
+
+/// Complex kurtosis E|c|⁴/(E|c|²)² − 2 after removing the mean.
+pub fn complex_kurtosis(c: &[Complex<f64>]) -> f64 {
+    if c.is_empty() {
+        return 0.0;
+    }
+    let n = c.len() as f64;
+    let mean: Complex<f64> = c.iter().sum::<Complex<f64>>() / n;
+    let (mut m2, mut m4) = (0.0, 0.0);
+    for v in c {
+        let p = (v - mean).norm_sqr();
+        m2 += p;
+        m4 += p * p;
+    }
+    m2 /= n;
+    m4 /= n;
+    if m2 <= f64::MIN_POSITIVE {
+        return 0.0;
+    }
+    m4 / (m2 * m2) - 2.0
+}
+
+fn descend(
+    node: &[Complex<f64>],
+    level: usize,
+    index: usize,
+    bank: &Bank,
+    last: usize,
+    out: &mut [Vec<f64>],
+) {
+    if level > last {
+        return;
+    }
+    for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
+        let mut c = Vec::with_capacity(node.len() / 2 + 1);
+        split(node, h, shift, &mut c);
+        let i = 2 * index + child;
+        out[level - 1][i] = complex_kurtosis(&c);
+        descend(&c, level + 1, i, bank, last, out);
+    }
+}
+
+/// Computes the kurtogram of `x` sampled at `fs_hz`.
+pub fn fast_kurtogram(x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogram {
+    // Deepest level: bands no narrower than allowed and nodes long enough.
+    let mut last = 1usize;
+    while last < limits.max_level {
+        let next_width = 0.5 * fs_hz / (1usize << (last + 1)) as f64;
+        let next_len = x.len() >> (last + 1);
+        if next_width < limits.min_bandwidth_hz || next_len < MIN_NODE_SAMPLES {
+            break;
+        }
+        last += 1;
+    }
+    let bank = Bank::new();
+    let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
+    let root: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v - mean, 0.0)).collect();
+    let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
+    descend(&root, 1, 0, &bank, last, &mut kurtosis);
+    drop(root);
+    let mut best = (1usize, 0usize);
+    let mut best_k = f64::NEG_INFINITY;
+    for (k, row) in kurtosis.iter().enumerate() {
+        for (i, &v) in row.iter().enumerate() {
+            if v > best_k {
+                best_k = v;
+                best = (k + 1, i);
+            }
+        }
+    }
+    Kurtogram {
+        fs_hz,
+        kurtosis,
+        best,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand_chacha::rand_core::{RngCore, SeedableRng};
+
+    fn gaussian(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
+        // Box–Muller from two uniforms in (0, 1].
+        let u = |r: &mut rand_chacha::ChaCha8Rng| (r.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let (a, b) = (u(rng).max(1e-300), u(rng));
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    }
+
+    #[test]
+    fn finds_the_band_of_ringing_impacts() {
+        let fs = 20_000.0;
+        let n = 1 << 16;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let (f_res, zeta, period) = (6_300.0, 0.03, 0.011);
+        let mut x: Vec<f64> = (0..n).map(|_| 0.5 * gaussian(&mut rng)).collect();
+        let mut t_imp = 0.002;
+        while t_imp < n as f64 / fs {
+            let i0 = (t_imp * fs) as usize;
+            for i in i0..(i0 + 400).min(n) {
+                let t = (i - i0) as f64 / fs;
+                let w = std::f64::consts::TAU * f_res;
+                x[i] += 3.0 * (-zeta * w * t).exp() * (w * t).sin();
+            }
+            t_imp += period;
+        }
+        let kg = fast_kurtogram(
+            &x,
+            fs,
+            KurtogramLimits {
+                min_bandwidth_hz: 300.0,
+                max_level: 8,
+            },
+        );
+        let (lo, hi) = kg.best_band_hz();
+        assert!(lo <= f_res && f_res <= hi, "band {lo}..{hi}");
+        assert!(kg.best_kurtosis() > 1.0);
+    }
+
+    #[test]
+    fn noise_has_near_zero_kurtosis_everywhere() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let x: Vec<f64> = (0..1 << 16).map(|_| gaussian(&mut rng)).collect();
+        let kg = fast_kurtogram(
+            &x,
+            10_000.0,
+            KurtogramLimits {
+                min_bandwidth_hz: 100.0,
+                max_level: 5,
+            },
+        );
+        // 6 σ of the estimator at the deepest level's 2048 samples.
+        for row in &kg.kurtosis {
+            for &k in row {
+                assert!(k.abs() < 6.0 * 2.0 / (2048f64).sqrt(), "{k}");
+            }
+        }
+    }
+
+    #[test]
+    fn tones_land_in_their_bands() {
+        // A pure complex-exponential-like tone has kurtosis −1 (constant
+        // envelope) in its own band; check the bands are ordered correctly
+        // by looking where the tone's energy goes: an AM tone at 7.3 kHz of
+        // fs = 20 kHz must give its most negative kurtosis in the band
+        // containing 7.3 kHz at level 3.
+        let fs = 20_000.0;
+        let x: Vec<f64> = (0..1 << 15)
+            .map(|i| (std::f64::consts::TAU * 7_300.0 * i as f64 / fs).sin())
+            .collect();
+        let kg = fast_kurtogram(
+            &x,
+            fs,
+            KurtogramLimits {
+                min_bandwidth_hz: 1_000.0,
+                max_level: 3,
+            },
+        );
+        let row = &kg.kurtosis[2];
+        let (idx, _) = row
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.partial_cmp(b.1).unwrap())
+            .unwrap();
+        let (lo, hi) = kg.band_hz(3, idx);
+        assert!(lo <= 7_300.0 && 7_300.0 <= hi, "{lo}..{hi}");
+        assert!((row[idx] + 1.0).abs() < 0.05);
+    }
+}
