@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{Check, CaseError};
+use super::{CaseError, Check};
 use crate::simulation::{SimulationSpec, VariantName};
 
 /// Where the analysis takes the shaft speed from.
@@ -161,22 +161,34 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
     };
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
     if case.id != stem {
-        return Err(invalid("id", format!("is `{}` but the file is `{stem}.toml`", case.id)));
+        return Err(invalid(
+            "id",
+            format!("is `{}` but the file is `{stem}.toml`", case.id),
+        ));
     }
-    if case.sweep.fault_sizes_mm.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
-        return Err(invalid("sweep.fault_sizes_mm", "must all be positive".into()));
+    if case
+        .sweep
+        .fault_sizes_mm
+        .iter()
+        .any(|s| !(s.is_finite() && *s > 0.0))
+    {
+        return Err(invalid(
+            "sweep.fault_sizes_mm",
+            "must all be positive".into(),
+        ));
     }
     for check in &case.checks {
         let (variant, bound) = match check {
-            Check::Order { variant, k, bound, .. } => {
+            Check::Order {
+                variant, k, bound, ..
+            } => {
                 if !(1..=3).contains(k) {
                     return Err(invalid("checks.k", format!("is {k}; must be 1, 2 or 3")));
                 }
                 (*variant, Some(*bound))
             }
-            Check::SpeedEstimate { variant, bound, .. } | Check::SpeedFit { variant, bound, .. } => {
-                (*variant, Some(*bound))
-            }
+            Check::SpeedEstimate { variant, bound, .. }
+            | Check::SpeedFit { variant, bound, .. } => (*variant, Some(*bound)),
             Check::BeatsControl { variant, .. }
             | Check::AboveOther { variant, .. }
             | Check::GrowsWithSize { variant, .. } => (*variant, None),

@@ -29,9 +29,10 @@ const FLOOR_MIN_BINS: f64 = 40.0;
 /// ≥ 80, which the median ignores.
 const FLOOR_HALFWIDTH_FRACTION: f64 = 0.1;
 
-/// Smallest false-alarm probability reported: below it the number only
-/// says "far beyond noise".
-const MIN_PROBABILITY: f64 = 1e-30;
+/// A found line within this many bins of a whole order is taken for a
+/// shaft harmonic (or a shaft-order sideband), not a fault line, unless
+/// the fault's own expected order is that close to the whole order too.
+const SHAFT_LINE_BINS: f64 = 1.5;
 
 /// One harmonic as found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -48,10 +49,54 @@ pub struct HarmonicPeak {
     pub amplitude: f64,
     /// Peak bin over the local noise floor (median), dB.
     pub snr_db: f64,
-    /// Chance that noise alone gives a peak this large in the window.
+    /// Chance that noise alone gives a peak this large in the window
+    /// (may underflow to 0 for very strong lines; `evidence` does not).
     pub false_alarm_probability: f64,
+    /// −log10 of `false_alarm_probability` (not clipped: it ranks lines
+    /// far beyond noise too).
+    pub evidence: f64,
     /// `false_alarm_probability` ≤ the significance level.
     pub significant: bool,
+    /// Set when the line is better explained otherwise (a shaft harmonic,
+    /// or a line of the winning family); it then adds no evidence.
+    pub explained_by: Option<Explanation>,
+}
+
+/// What else explains a line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Explanation {
+    /// A whole shaft order.
+    Shaft,
+    /// A harmonic of another fault family.
+    Outer,
+    /// A harmonic of another fault family.
+    Inner,
+    /// A harmonic of another fault family.
+    Roller,
+}
+
+impl Explanation {
+    /// The explanation "a line of family `kind`".
+    pub fn family(kind: FaultKind) -> Self {
+        match kind {
+            FaultKind::Outer => Explanation::Outer,
+            FaultKind::Inner => Explanation::Inner,
+            _ => Explanation::Roller,
+        }
+    }
+}
+
+impl FaultFinding {
+    /// Sum of the evidence of the harmonics nothing else explains.
+    pub fn recount(&mut self) {
+        self.evidence = self
+            .harmonics
+            .iter()
+            .filter(|h| h.explained_by.is_none())
+            .map(|h| h.evidence)
+            .sum();
+    }
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -64,6 +109,12 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Searches harmonics k = 1..=`opts.harmonics` of `theory_order`.
+///
+/// k = 1 is searched within ±max(`min_search_bins` bins, `slip_fraction`)
+/// of theory. Once it is significant, the higher harmonics are searched
+/// around k × the located fundamental within ±`min_search_bins` bins: slip
+/// shifts all harmonics of a fault by the same fraction, so a fundamental
+/// found 1.3 % low puts its second harmonic 1.3 % low too.
 pub fn find_harmonics(
     spectrum: &OrderSpectrum,
     kind: FaultKind,
@@ -73,12 +124,19 @@ pub fn find_harmonics(
     let res = spectrum.resolution_orders;
     let a = &spectrum.amplitude;
     let last = a.len().saturating_sub(2);
-    let mut harmonics = Vec::with_capacity(opts.harmonics);
+    let mut harmonics: Vec<HarmonicPeak> = Vec::with_capacity(opts.harmonics);
+    let mut anchor: Option<f64> = None;
     for k in 1..=opts.harmonics {
         let expected = k as f64 * theory_order;
-        let half = (opts.min_search_bins * res).max(opts.slip_fraction * expected);
-        let lo = spectrum.bin_of(expected - half).max(1);
-        let hi = spectrum.bin_of(expected + half).min(last);
+        let (centre, half) = match anchor {
+            Some(f1) => (k as f64 * f1, opts.min_search_bins * res),
+            None => (
+                expected,
+                (opts.min_search_bins * res).max(opts.slip_fraction * expected),
+            ),
+        };
+        let lo = spectrum.bin_of(centre - half).max(1);
+        let hi = spectrum.bin_of(centre + half).min(last);
         // Largest interior local maximum; a window sitting on a neighbour's
         // flank falls back to its largest bin.
         let mut best: Option<usize> = None;
@@ -107,7 +165,18 @@ pub fn find_harmonics(
         );
         let ratio = if floor > 0.0 { a[bin] / floor } else { 0.0 };
         let independent = ((hi + 1 - lo) as f64 / HANN_ENBW_BINS).max(1.0);
-        let p = (independent * (-(ratio * ratio)).exp2()).clamp(MIN_PROBABILITY, 1.0);
+        // log10 p = log10 n − r²·log10 2, kept in logs so strong lines do
+        // not all underflow to the same number.
+        let evidence = (ratio * ratio * std::f64::consts::LOG10_2 - independent.log10()).max(0.0);
+        let p = 10f64.powf(-evidence);
+        let whole = peak.order.round();
+        let on_shaft_line = whole >= 1.0
+            && (peak.order - whole).abs() <= SHAFT_LINE_BINS * res
+            && (expected - whole).abs() > SHAFT_LINE_BINS * res;
+        let significant = p <= opts.harmonic_alpha;
+        if k == 1 && significant && !on_shaft_line {
+            anchor = Some(peak.order);
+        }
         harmonics.push(HarmonicPeak {
             k,
             expected_order: expected,
@@ -120,17 +189,17 @@ pub fn find_harmonics(
                 f64::NEG_INFINITY
             },
             false_alarm_probability: p,
-            significant: p <= opts.harmonic_alpha,
+            evidence,
+            significant,
+            explained_by: on_shaft_line.then_some(Explanation::Shaft),
         });
     }
-    let evidence = harmonics
-        .iter()
-        .map(|h| -h.false_alarm_probability.log10())
-        .sum();
-    FaultFinding {
+    let mut finding = FaultFinding {
         kind,
         theory_order,
         harmonics,
-        evidence,
-    }
+        evidence: 0.0,
+    };
+    finding.recount();
+    finding
 }

@@ -5,17 +5,19 @@
 //!
 //! Why not peak position alone: after the local z-score (Eqs. 17–19) a
 //! healthy bearing also shows a line at BPFO, from rollers passing the
-//! load zone (varying compliance; NOTES.md, last section). That line comes
-//! from a smooth, deterministic modulation, while a local fault produces
-//! impacts. The verdict therefore also requires the z-scored band signal to
-//! be impulsive (its squared-envelope kurtosis above what any amplitude
-//! modulated Gaussian noise can reach), and optionally a minimum absolute
-//! band level. `docs/analysis.md` explains the rules and their numbers.
+//! load zone (varying compliance; NOTES.md, last section), at nearly the
+//! z-scored strength of a fault line; only the absolute level tells them
+//! apart. The verdict therefore needs (1) significance: lines far above
+//! the local noise floor, with lines better explained by shaft orders or
+//! by another family discounted, and (2) level: an absolute band level
+//! above a healthy limit, which only the user can give
+//! ([`DiagnosisOptions::min_band_rms`]); without one the verdict says so.
+//! `docs/analysis.md` explains the rules and their numbers.
 
 mod harmonics;
 mod verdict;
 
-pub use harmonics::{find_harmonics, HarmonicPeak};
+pub use harmonics::{find_harmonics, Explanation, HarmonicPeak};
 pub use verdict::{diagnose, Diagnosis, Evidence};
 
 use crate::signal::AnalysisError;
@@ -60,17 +62,19 @@ pub struct FaultFinding {
     /// Harmonics k = 1, 2, ….
     pub harmonics: Vec<HarmonicPeak>,
     /// −log10 of the family's joint false-alarm probability (the product
-    /// over its harmonics): 0 for pure noise, larger is stronger.
+    /// over its harmonics that nothing else explains): 0 for pure noise,
+    /// larger is stronger.
     pub evidence: f64,
 }
 
-/// Half-width of a harmonic's search window as a fraction of its expected
-/// order. Rolling bearings slip: the measured fault orders of real
-/// bearings typically differ from kinematic theory by up to 1–2 %
-/// (Randall & Antoni, MSSP 25 (2011) 485–520, Sec. 2.1). 1 % keeps the
-/// windows of neighbouring families apart for the bearings we ship (the
-/// closest pair, CWRU 2×BPFO = 7.170 and 3×BSF = 7.070, are 1.4 % apart).
-pub const DEFAULT_SLIP_FRACTION: f64 = 0.01;
+/// Half-width of the fundamental's search window as a fraction of its
+/// expected order. Rolling bearings slip: measured fault orders of real
+/// bearings typically differ from kinematic theory by 1–2 % (Randall &
+/// Antoni, MSSP 25 (2011) 485–520, Sec. 2.1); the MFPT outer-race lines
+/// sit 0.5–1.4 % below theory. Windows of neighbouring families may then
+/// overlap (CWRU 3×BPFO = 10.754 and 2×BPFI = 10.830); a line claimed by
+/// two families counts only for the stronger one (see [`diagnose`]).
+pub const DEFAULT_SLIP_FRACTION: f64 = 0.02;
 
 /// The search window is never narrower than this many resolution bins
 /// each side: a line falls within ±0.5 bin of its nearest bin, and the
@@ -87,14 +91,6 @@ pub const DEFAULT_HARMONIC_ALPHA: f64 = 1e-3;
 /// over the floor or two at 12 dB.
 pub const DEFAULT_MIN_EVIDENCE: f64 = 5.0;
 
-/// Least kurtosis of the z-scored squared envelope (E[e²]/E[e]² − 2 with
-/// e = |x + jHx|²) for the band to count as impulsive. Gaussian noise gives
-/// 0, a constant tone −1; Gaussian noise amplitude-modulated by 1 + m·cos
-/// gives 2(1 + 3m² + 3m⁴/8)/(1 + m²/2)² − 2 ≤ 1.89 (m = 1). Fault impacts
-/// exceed that; the rollers' smooth load-zone modulation of a healthy
-/// bearing does not.
-pub const DEFAULT_MIN_IMPULSIVENESS: f64 = 2.0;
-
 /// Peak search and verdict rules.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DiagnosisOptions {
@@ -108,8 +104,13 @@ pub struct DiagnosisOptions {
     pub harmonic_alpha: f64,
     /// See [`DEFAULT_MIN_EVIDENCE`].
     pub min_evidence: f64,
-    /// See [`DEFAULT_MIN_IMPULSIVENESS`].
-    pub min_impulsiveness: f64,
+    /// Least kurtosis of the z-scored squared envelope (E[e²]/E[e]² − 2
+    /// with e = |x + jHx|²) for a fault verdict; `None` applies no gate.
+    /// Gaussian noise gives 0, a constant tone −1, Gaussian noise
+    /// amplitude-modulated by 1 + m·cos at most 1.89 (m = 1). Off by
+    /// default: on the real data the clearly faulty CWRU IR007 scores 1.6
+    /// while healthy IMS channels reach 2.3 (docs/analysis.md).
+    pub min_impulsiveness: Option<f64>,
     /// Least RMS of the band-passed signal (input units) for any fault
     /// verdict; `None` applies no level gate. Only the user knows what a
     /// healthy level is for a given machine and sensor.
@@ -124,7 +125,7 @@ impl Default for DiagnosisOptions {
             min_search_bins: DEFAULT_MIN_SEARCH_BINS,
             harmonic_alpha: DEFAULT_HARMONIC_ALPHA,
             min_evidence: DEFAULT_MIN_EVIDENCE,
-            min_impulsiveness: DEFAULT_MIN_IMPULSIVENESS,
+            min_impulsiveness: None,
             min_band_rms: None,
         }
     }
@@ -154,7 +155,7 @@ impl DiagnosisOptions {
         if !(self.min_evidence.is_finite() && self.min_evidence >= 0.0) {
             return bad("min_evidence", "must be a non-negative number");
         }
-        if !self.min_impulsiveness.is_finite() {
+        if self.min_impulsiveness.is_some_and(|k| !k.is_finite()) {
             return bad("min_impulsiveness", "must be a finite number");
         }
         if let Some(r) = self.min_band_rms {

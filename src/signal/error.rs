@@ -14,7 +14,11 @@ pub enum AnalysisError {
     Speed { rule: String },
     /// A band given or found.
     #[error("band {lo_hz}..{hi_hz} Hz: {rule}")]
-    Band { lo_hz: f64, hi_hz: f64, rule: String },
+    Band {
+        lo_hz: f64,
+        hi_hz: f64,
+        rule: String,
+    },
     /// An analysis option.
     #[error("analysis option `{field}`: {rule}")]
     Option { field: &'static str, rule: String },

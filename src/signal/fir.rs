@@ -19,9 +19,10 @@ use super::fft::{smooth_len, Planner};
 use super::AnalysisError;
 
 /// Taps per (sampling rate / band width): a Hamming window's transition band
-/// is ≈ 3.3·fs/L wide, so 4·fs/B keeps each transition under the band width
-/// itself and the pass band recognisable even for narrow bands.
-pub const TAPS_PER_RELATIVE_BANDWIDTH: f64 = 4.0;
+/// is ≈ 3.3·fs/L wide, so 10·fs/B makes each transition a third of the band
+/// width, leaving its middle third flat. The FFT convolution costs the same
+/// whatever the length.
+pub const TAPS_PER_RELATIVE_BANDWIDTH: f64 = 10.0;
 
 /// Fewest taps we design: below this a band-pass has no stop band at all.
 pub const MIN_TAPS: usize = 31;
@@ -106,9 +107,9 @@ impl BandPass {
     /// (odd, at least [`MIN_TAPS`]).
     pub fn new(lo_hz: f64, hi_hz: f64, fs_hz: f64) -> Result<Self, AnalysisError> {
         let width = (hi_hz - lo_hz).max(f64::MIN_POSITIVE);
+        // At most 2¹⁶ taps: a band that narrow (fs/6554) is no envelope band.
         let mut taps = ((TAPS_PER_RELATIVE_BANDWIDTH * fs_hz / width).ceil() as usize)
-            .max(MIN_TAPS)
-            .min(1 << 16);
+            .clamp(MIN_TAPS, 1 << 16);
         if taps % 2 == 0 {
             taps += 1;
         }
@@ -160,7 +161,10 @@ mod tests {
         assert!((bp.gain(2_600.0, fs) - 1.0).abs() < PASS_GAIN_TOL);
         assert!(bp.gain(500.0, fs) < STOP_GAIN_MAX);
         assert!(bp.gain(5_500.0, fs) < STOP_GAIN_MAX);
-        assert!((bp.gain(2_000.0, fs) - 0.5).abs() < 0.02, "−6 dB at the edge");
+        assert!(
+            (bp.gain(2_000.0, fs) - 0.5).abs() < 0.02,
+            "−6 dB at the edge"
+        );
     }
 
     #[test]

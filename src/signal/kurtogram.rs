@@ -228,34 +228,47 @@ mod tests {
         (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
     }
 
-    #[test]
-    fn finds_the_band_of_ringing_impacts() {
-        let fs = 20_000.0;
-        let n = 1 << 16;
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        let (f_res, zeta, period) = (6_300.0, 0.03, 0.011);
+    /// Impacts every `period` s ringing at `f_res` in white noise.
+    fn ringing_impacts(f_res: f64, fs: f64, n: usize, seed: u64) -> Vec<f64> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let (zeta, period) = (0.03, 0.011);
         let mut x: Vec<f64> = (0..n).map(|_| 0.5 * gaussian(&mut rng)).collect();
         let mut t_imp = 0.002;
         while t_imp < n as f64 / fs {
             let i0 = (t_imp * fs) as usize;
-            for i in i0..(i0 + 400).min(n) {
+            for (i, v) in x.iter_mut().enumerate().skip(i0).take(400) {
                 let t = (i - i0) as f64 / fs;
                 let w = std::f64::consts::TAU * f_res;
-                x[i] += 3.0 * (-zeta * w * t).exp() * (w * t).sin();
+                *v += 3.0 * (-zeta * w * t).exp() * (w * t).sin();
             }
             t_imp += period;
         }
-        let kg = fast_kurtogram(
-            &x,
-            fs,
-            KurtogramLimits {
-                min_bandwidth_hz: 300.0,
-                max_level: 8,
-            },
-        );
-        let (lo, hi) = kg.best_band_hz();
-        assert!(lo <= f_res && f_res <= hi, "band {lo}..{hi}");
-        assert!(kg.best_kurtosis() > 1.0);
+        x
+    }
+
+    #[test]
+    fn finds_the_band_of_ringing_impacts_anywhere_in_the_spectrum() {
+        // Resonances low, in the middle and high in the spectrum check that
+        // the tree keeps its bands in frequency order. (Each ring-down,
+        // 1/(ζω) ≤ 2 ms, is short against the 11 ms impact period: a
+        // longer one would be a near-continuous tone, not impulsive.) They
+        // sit inside dyadic bands: a resonance on a band edge is split
+        // between two bands and either neighbour may win.
+        let fs = 20_000.0;
+        for (seed, f_res) in [(7u64, 3_400.0), (8, 6_300.0), (9, 8_100.0)] {
+            let x = ringing_impacts(f_res, fs, 1 << 16, seed);
+            let kg = fast_kurtogram(
+                &x,
+                fs,
+                KurtogramLimits {
+                    min_bandwidth_hz: 300.0,
+                    max_level: 8,
+                },
+            );
+            let (lo, hi) = kg.best_band_hz();
+            assert!(lo <= f_res && f_res <= hi, "{f_res}: band {lo}..{hi}");
+            assert!(kg.best_kurtosis() > 1.0);
+        }
     }
 
     #[test]
@@ -276,35 +289,5 @@ mod tests {
                 assert!(k.abs() < 6.0 * 2.0 / (2048f64).sqrt(), "{k}");
             }
         }
-    }
-
-    #[test]
-    fn tones_land_in_their_bands() {
-        // A pure complex-exponential-like tone has kurtosis −1 (constant
-        // envelope) in its own band; check the bands are ordered correctly
-        // by looking where the tone's energy goes: an AM tone at 7.3 kHz of
-        // fs = 20 kHz must give its most negative kurtosis in the band
-        // containing 7.3 kHz at level 3.
-        let fs = 20_000.0;
-        let x: Vec<f64> = (0..1 << 15)
-            .map(|i| (std::f64::consts::TAU * 7_300.0 * i as f64 / fs).sin())
-            .collect();
-        let kg = fast_kurtogram(
-            &x,
-            fs,
-            KurtogramLimits {
-                min_bandwidth_hz: 1_000.0,
-                max_level: 3,
-            },
-        );
-        let row = &kg.kurtosis[2];
-        let (idx, _) = row
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.partial_cmp(b.1).unwrap())
-            .unwrap();
-        let (lo, hi) = kg.band_hz(3, idx);
-        assert!(lo <= 7_300.0 && 7_300.0 <= hi, "{lo}..{hi}");
-        assert!((row[idx] + 1.0).abs() < 0.05);
     }
 }

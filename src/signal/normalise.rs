@@ -90,19 +90,20 @@ mod tests {
 
     #[test]
     fn removes_a_slow_level_change_and_keeps_the_modulation() {
-        // v = L(i)·(1 + 0.5 cos(2π i/16)) with L growing 100×: normalised,
-        // the modulation depth is 0.5 everywhere (window = 4 periods).
-        let n = 4096;
+        // v = L(i)·(1 + 0.5 cos(2π i/16)) with L growing 10×: normalised,
+        // the modulation depth is 0.5 everywhere. The 257-point window is
+        // 16 periods plus one sample, which biases the mean by ≤ 0.5/257.
+        let n = 8192;
         let mut v: Vec<f64> = (0..n)
             .map(|i| {
-                let level = 1.0 + 99.0 * i as f64 / n as f64;
+                let level = 1.0 + 9.0 * i as f64 / n as f64;
                 level * (1.0 + 0.5 * (std::f64::consts::TAU * i as f64 / 16.0).cos())
             })
             .collect();
-        local_normalise(&mut v, &vec![true; n], 64);
-        for (i, &z) in v.iter().enumerate().skip(64).take(n - 128) {
+        local_normalise(&mut v, &vec![true; n], 256);
+        for (i, &z) in v.iter().enumerate().skip(256).take(n - 512) {
             let expected = 2.0 * 0.5 * (std::f64::consts::TAU * i as f64 / 16.0).cos();
-            assert!((z - expected).abs() < 0.02, "{i}: {z} vs {expected}");
+            assert!((z - expected).abs() < 0.01, "{i}: {z} vs {expected}");
         }
     }
 

@@ -85,13 +85,20 @@ pub struct Analysis {
     pub evidence: Evidence,
 }
 
-fn check_input(samples: &[f64], fs_hz: f64, orders: &CharacteristicOrders) -> Result<(), AnalysisError> {
+fn check_input(
+    samples: &[f64],
+    fs_hz: f64,
+    orders: &CharacteristicOrders,
+) -> Result<(), AnalysisError> {
     if !(fs_hz.is_finite() && fs_hz > 0.0) {
         return Err(AnalysisError::SampleRate { fs_hz });
     }
     if samples.len() < MIN_SAMPLES {
         return Err(AnalysisError::Signal {
-            rule: format!("has {} samples; at least {MIN_SAMPLES} are needed", samples.len()),
+            rule: format!(
+                "has {} samples; at least {MIN_SAMPLES} are needed",
+                samples.len()
+            ),
         });
     }
     if let Some(i) = samples.iter().position(|v| !v.is_finite()) {
@@ -99,7 +106,11 @@ fn check_input(samples: &[f64], fs_hz: f64, orders: &CharacteristicOrders) -> Re
             rule: format!("sample {i} is not a finite number"),
         });
     }
-    for (name, o) in [("bpfo", orders.bpfo), ("bpfi", orders.bpfi), ("bsf", orders.bsf)] {
+    for (name, o) in [
+        ("bpfo", orders.bpfo),
+        ("bpfi", orders.bpfi),
+        ("bsf", orders.bsf),
+    ] {
         if !(o.is_finite() && o > 0.0) {
             return Err(AnalysisError::Option {
                 field: "orders",
@@ -256,7 +267,10 @@ pub fn analyze(
     let filtered = bandpass.apply(samples, &mut planner);
     let band_rms = {
         let (s, c) = track.kept.iter().fold((0.0, 0usize), |(s, c), &(a, b)| {
-            (s + filtered[a..b].iter().map(|v| v * v).sum::<f64>(), c + b - a)
+            (
+                s + filtered[a..b].iter().map(|v| v * v).sum::<f64>(),
+                c + b - a,
+            )
         });
         (s / c.max(1) as f64).sqrt()
     };
@@ -313,7 +327,7 @@ pub fn analyze(
         }
     };
 
-    let faults: Vec<FaultFinding> = [
+    let mut faults: Vec<FaultFinding> = [
         (FaultKind::Outer, orders.bpfo),
         (FaultKind::Inner, orders.bpfi),
         (FaultKind::Roller, orders.bsf),
@@ -321,7 +335,12 @@ pub fn analyze(
     .into_iter()
     .map(|(kind, o)| find_harmonics(&spectrum, kind, o, &opts.diagnosis))
     .collect();
-    let diagnosis = diagnose(&faults, evidence, &opts.diagnosis);
+    let diagnosis = diagnose(
+        &mut faults,
+        evidence,
+        spectrum.resolution_orders,
+        &opts.diagnosis,
+    );
 
     Ok(Analysis {
         band_hz,
