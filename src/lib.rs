@@ -2,6 +2,7 @@
 
 pub mod bearing;
 pub mod case;
+pub mod diagnosis;
 mod error;
 pub mod io;
 pub mod model;
