@@ -1,1 +1,188 @@
-//! (in progress)
+//! Tacholess shaft-speed estimation from vibration, and speed from a tacho
+//! channel.
+//!
+//! The paper's rig had no tachometer; its speed curves were extracted from
+//! the vibration and fitted with quartics (Sec. 4.2). [`track`] does the
+//! same from a raw acceleration record:
+//!
+//! 1. the resonance band with the highest spectral kurtosis is chosen and
+//!    its squared envelope formed ([`kurtosis`], [`spectrum`]);
+//! 2. short-time spectra of the envelope and of the raw low band are formed
+//!    with windows of a fixed number of shaft revolutions, one per octave of
+//!    candidate speed ([`tfr`]);
+//! 3. a multi-order comb (shaft 1×–3×, BPFO, BPFI, 2×BSF, BSF and their
+//!    harmonics) scores every candidate speed in every frame ([`comb`]);
+//! 4. a Viterbi ridge with an acceleration bound picks the path ([`ridge`]);
+//!    each frame gets a confidence and flags ([`confidence`]);
+//! 5. the ridge is refined by angular resampling, order-domain band-pass and
+//!    phase demodulation of the strongest lines ([`refine`]);
+//! 6. optionally a polynomial is fitted ([`fit`]).
+//!
+//! # References
+//! - Q. Leclère, H. André, J. Antoni, *A multi-order probabilistic approach
+//!   for instantaneous angular speed tracking*, MSSP 81 (2016) 375–386.
+//! - J. Urbanek, T. Barszcz, J. Antoni, *A two-step procedure for estimation
+//!   of instantaneous rotational speed with large fluctuations*, MSSP 38
+//!   (2013) 96–102.
+
+mod comb;
+mod confidence;
+mod error;
+pub mod fit;
+mod kurtosis;
+mod pipeline;
+pub mod plot;
+mod refine;
+mod ridge;
+mod spectrum;
+pub mod tacho;
+mod tfr;
+
+pub use comb::Family;
+pub use error::TrackerError;
+pub use fit::PolyFit;
+pub use kurtosis::Band;
+pub use pipeline::track;
+pub use tacho::{tacho_speed, TachoSpeed};
+
+use crate::speed::{SpeedProfile, Tabulated};
+
+/// Whether the ridge is refined by phase demodulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Refinement {
+    /// Ridge only: resolution of the speed grid and the windows.
+    None,
+    /// Two-step refinement: angular resampling by the ridge, band-pass of
+    /// the strongest order lines, phase demodulation (Urbanek et al. 2013).
+    PhaseDemodulation,
+}
+
+/// Settings of [`track`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TrackerOptions {
+    /// Lowest speed to look for, rpm.
+    pub min_rpm: f64,
+    /// Highest speed to look for, rpm.
+    pub max_rpm: f64,
+    /// Largest shaft acceleration the ridge may follow, rpm/s.
+    pub max_accel_rpm_per_s: f64,
+    /// Degree of the polynomial fitted to the confident part, if any (the
+    /// paper fits quartics, degree 4).
+    pub fit_degree: Option<usize>,
+    /// Analysis window, shaft revolutions (at the speed a window serves).
+    pub window_revolutions: f64,
+    /// Frame hop of the ridge, s.
+    pub hop_s: f64,
+    /// Rows per second of the returned track.
+    pub output_rate_hz: f64,
+    /// Whether to refine the ridge.
+    pub refinement: Refinement,
+}
+
+impl Default for TrackerOptions {
+    fn default() -> Self {
+        Self {
+            min_rpm: 60.0,
+            max_rpm: 6000.0,
+            // A lab motor spins up by ~1000 rpm/s at most; a train wheelset
+            // (0.46 m radius at 1 m/s²) by ~20 rpm/s.
+            max_accel_rpm_per_s: 1000.0,
+            fit_degree: None,
+            // 6 revolutions resolve 1/6 order: the cage sidebands (±0.4
+            // order) of a roller line and the shaft sidebands (±1) of an
+            // inner-race line stay apart.
+            window_revolutions: 6.0,
+            // 20 frames/s: the ridge samples a 1000 rpm/s run-up every 50 rpm.
+            hop_s: 0.05,
+            // ≥ 100 rows/s is the contract of `axlebox speed`.
+            output_rate_hz: 200.0,
+            refinement: Refinement::PhaseDemodulation,
+        }
+    }
+}
+
+/// Why a row of the track is not a confident estimate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RowFlag {
+    /// The comb's evidence stands well above noise.
+    Confident,
+    /// The evidence is weak: the value is the ridge's best guess only.
+    LowConfidence,
+    /// The evidence points below `min_rpm` (or the shaft is near standstill).
+    BelowRange,
+    /// The evidence points above `max_rpm`.
+    AboveRange,
+}
+
+/// What the tracker found, besides the speed.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TrackDiagnostics {
+    /// Resonance band whose envelope was analysed.
+    pub envelope_band: Band,
+    /// The fault family with the most evidence along the ridge.
+    pub dominant_family: Family,
+    /// Orders whose phase refined the ridge (empty without refinement).
+    pub refinement_orders: Vec<f64>,
+}
+
+/// An estimated speed curve.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SpeedTrack {
+    /// Row times, s from the start of the record.
+    pub time_s: Vec<f64>,
+    /// Shaft speed, rpm.
+    pub speed_rpm: Vec<f64>,
+    /// Confidence in [0, 1]; below [`CONFIDENT`] the row is flagged.
+    pub confidence: Vec<f64>,
+    /// Per-row flag.
+    pub flags: Vec<RowFlag>,
+    /// Polynomial fit to the confident rows, when asked for.
+    pub fit: Option<PolyFit>,
+    /// Human-readable warnings (noise only, speed out of range, …).
+    pub warnings: Vec<String>,
+    /// How the estimate was made.
+    pub diagnostics: TrackDiagnostics,
+}
+
+/// Confidence at and above which a row is [`RowFlag::Confident`].
+pub const CONFIDENT: f64 = 0.5;
+
+impl SpeedTrack {
+    /// The track as a speed profile (monotone cubic through the rows) for
+    /// angular resampling by the analysis.
+    pub fn to_profile(&self) -> SpeedProfile {
+        let speeds: Vec<f64> = self.speed_rpm.iter().map(|v| v.max(0.0)).collect();
+        SpeedProfile::Tabulated(
+            Tabulated::new(self.time_s.clone(), speeds)
+                .expect("track rows have increasing times and finite speeds"),
+        )
+    }
+
+    /// Fraction of rows flagged confident.
+    pub fn confident_fraction(&self) -> f64 {
+        let n = self.flags.len().max(1) as f64;
+        self.flags
+            .iter()
+            .filter(|f| **f == RowFlag::Confident)
+            .count() as f64
+            / n
+    }
+
+    /// Contiguous stretches of non-confident rows: (start s, end s, flag).
+    pub fn flagged_intervals(&self) -> Vec<(f64, f64, RowFlag)> {
+        let mut out: Vec<(f64, f64, RowFlag)> = Vec::new();
+        for (i, &f) in self.flags.iter().enumerate() {
+            if f == RowFlag::Confident {
+                continue;
+            }
+            let t = self.time_s[i];
+            match out.last_mut() {
+                Some(last) if last.2 == f && i > 0 && self.flags[i - 1] == f => last.1 = t,
+                _ => out.push((t, t, f)),
+            }
+        }
+        out
+    }
+}

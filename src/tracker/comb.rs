@@ -1,0 +1,222 @@
+//! The multi-order likelihood: for every frame and candidate speed, the sum
+//! of the evidence at every order this bearing can show.
+//!
+//! A tracker that follows one spectral line locks onto the wrong harmonic as
+//! soon as another line is locally stronger; summing a comb of orders makes
+//! the true speed the only candidate at which *all* of them line up. The
+//! fault families are scale copies of each other (BPFO harmonics at speed s
+//! coincide with BPFI harmonics at s·BPFO/BPFI), so only the shaft lines of
+//! the raw signal tell them apart: the likelihood is the shaft evidence plus
+//! the best single fault family, not the sum of all families (which would add
+//! the noise of the absent ones).
+//!
+//! # References
+//! - Q. Leclère, H. André, J. Antoni, *A multi-order probabilistic approach
+//!   for instantaneous angular speed tracking*, MSSP 81 (2016) 375–386.
+
+use crate::bearing::CharacteristicOrders;
+
+use super::tfr::Tfr;
+
+/// Harmonics of each fault order in the comb: three cover most of the
+/// energy of a squared-envelope impulse train while staying below the
+/// envelope band edge at the top of the speed range.
+pub(crate) const FAULT_HARMONICS: usize = 3;
+/// Harmonics of the shaft order in the raw low band (1×, 2×, 3×): unbalance,
+/// misalignment and looseness.
+pub(crate) const SHAFT_HARMONICS: usize = 3;
+
+/// Which signal a line is read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Source {
+    /// Low-passed raw vibration.
+    Raw,
+    /// Squared envelope of the resonance band.
+    Envelope,
+}
+
+/// A fault (or shaft) family of lines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Family {
+    /// Shaft harmonics of the raw signal.
+    Shaft,
+    /// Outer-race ball pass, BPFO.
+    Outer,
+    /// Inner-race ball pass, BPFI.
+    Inner,
+    /// Roller defect striking both races, 2 × BSF.
+    RollerBothRaces,
+    /// Roller spin order BSF itself (the paper's literal roller rule).
+    RollerSpin,
+}
+
+impl Family {
+    /// The family's fundamental order.
+    pub(crate) fn order(self, o: &CharacteristicOrders) -> f64 {
+        match self {
+            Family::Shaft => 1.0,
+            Family::Outer => o.bpfo,
+            Family::Inner => o.bpfi,
+            Family::RollerBothRaces => 2.0 * o.bsf,
+            Family::RollerSpin => o.bsf,
+        }
+    }
+
+    /// The fault families in the comb (all but the shaft).
+    pub(crate) const FAULTS: [Family; 4] = [
+        Family::Outer,
+        Family::Inner,
+        Family::RollerBothRaces,
+        Family::RollerSpin,
+    ];
+
+    /// Where the family's lines are read.
+    pub(crate) fn source(self) -> Source {
+        match self {
+            Family::Shaft => Source::Raw,
+            _ => Source::Envelope,
+        }
+    }
+
+    /// Number of harmonics in the comb.
+    pub(crate) fn harmonics(self) -> usize {
+        match self {
+            Family::Shaft => SHAFT_HARMONICS,
+            _ => FAULT_HARMONICS,
+        }
+    }
+}
+
+/// Highest order read from `source`.
+pub(crate) fn max_order(orders: &CharacteristicOrders, source: Source) -> f64 {
+    std::iter::once(Family::Shaft)
+        .chain(Family::FAULTS)
+        .filter(|f| f.source() == source)
+        .map(|f| f.order(orders) * f.harmonics() as f64)
+        .fold(0.0, f64::max)
+}
+
+/// Log-spaced candidate speeds, rpm.
+#[derive(Debug, Clone)]
+pub(crate) struct SpeedGrid {
+    pub speed_rpm: Vec<f64>,
+    /// ln of the ratio between neighbours.
+    pub log_step: f64,
+}
+
+impl SpeedGrid {
+    pub(crate) fn new(lo_rpm: f64, hi_rpm: f64, rel_step: f64) -> Self {
+        let log_step = rel_step.ln_1p();
+        let n = ((hi_rpm / lo_rpm).ln() / log_step).ceil() as usize + 1;
+        let speed_rpm = (0..n)
+            .map(|j| lo_rpm * (log_step * j as f64).exp())
+            .collect();
+        Self {
+            speed_rpm,
+            log_step,
+        }
+    }
+
+    /// Index of the grid point nearest `rpm` (clamped).
+    pub(crate) fn index_of(&self, rpm: f64) -> usize {
+        let j = ((rpm / self.speed_rpm[0]).ln() / self.log_step).round();
+        (j.max(0.0) as usize).min(self.speed_rpm.len() - 1)
+    }
+}
+
+/// Where one line of one candidate speed is read: TFR, bin, fraction.
+#[derive(Debug, Clone, Copy)]
+struct Lookup {
+    tfr: u16,
+    bin: u32,
+    frac: f32,
+}
+
+/// Lines and precomputed lookups for every candidate speed.
+pub(crate) struct Comb {
+    /// Per speed: `[shaft lines…, family 0 lines…, family 1 …]`, or `None`
+    /// where the line lies outside its TFR (treated as noise: zero evidence).
+    lookups: Vec<Option<Lookup>>,
+    per_speed: usize,
+}
+
+/// For each candidate speed, which TFR (by index into the caller's list) of
+/// each source serves it.
+pub(crate) struct TfrChoice<'a> {
+    /// TFR of the raw low band, per speed index.
+    pub raw: &'a [usize],
+    /// TFR of the squared envelope, per speed index.
+    pub envelope: &'a [usize],
+}
+
+impl Comb {
+    pub(crate) fn new(
+        orders: &CharacteristicOrders,
+        grid: &SpeedGrid,
+        tfrs: &[Tfr],
+        choice: &TfrChoice,
+    ) -> Self {
+        let families: Vec<Family> = std::iter::once(Family::Shaft).chain(Family::FAULTS).collect();
+        let per_speed: usize = families.iter().map(|f| f.harmonics()).sum();
+        let mut lookups = Vec::with_capacity(grid.speed_rpm.len() * per_speed);
+        for (j, &rpm) in grid.speed_rpm.iter().enumerate() {
+            let shaft_hz = rpm / 60.0;
+            for fam in &families {
+                let t = match fam.source() {
+                    Source::Raw => choice.raw[j],
+                    Source::Envelope => choice.envelope[j],
+                };
+                let tfr = &tfrs[t];
+                for h in 1..=fam.harmonics() {
+                    let pos = fam.order(orders) * h as f64 * shaft_hz / tfr.df_hz;
+                    // Lines within a bin or two of DC sit in the floor of the
+                    // envelope's slow amplitude trend: no evidence there.
+                    let usable = pos >= 2.0 && pos < (tfr.n_bins - 1) as f64;
+                    lookups.push(usable.then(|| Lookup {
+                        tfr: t as u16,
+                        bin: pos.floor() as u32,
+                        frac: pos.fract() as f32,
+                    }));
+                }
+            }
+        }
+        Self { lookups, per_speed }
+    }
+
+    /// Likelihood of every candidate speed in `frame`, into `out`.
+    pub(crate) fn frame_likelihood(&self, tfrs: &[Tfr], frame: usize, out: &mut [f32]) {
+        let read = |l: &Option<Lookup>| match l {
+            Some(l) => tfrs[l.tfr as usize].at(frame, l.bin, l.frac),
+            None => 0.0,
+        };
+        for (o, row) in out.iter_mut().zip(self.lookups.chunks_exact(self.per_speed)) {
+            let (shaft, faults) = row.split_at(SHAFT_HARMONICS);
+            let shaft: f32 = shaft.iter().map(read).sum();
+            let best = faults
+                .chunks_exact(FAULT_HARMONICS)
+                .map(|fam| fam.iter().map(read).sum::<f32>())
+                .fold(f32::NEG_INFINITY, f32::max);
+            *o = shaft + best;
+        }
+    }
+
+    /// Evidence of each family (shaft first, then [`Family::FAULTS`]) at
+    /// speed index `j` in `frame`.
+    pub(crate) fn family_evidence(&self, tfrs: &[Tfr], frame: usize, j: usize) -> [f32; 5] {
+        let row = &self.lookups[j * self.per_speed..(j + 1) * self.per_speed];
+        let read = |l: &Option<Lookup>| match l {
+            Some(l) => tfrs[l.tfr as usize].at(frame, l.bin, l.frac),
+            None => 0.0,
+        };
+        let mut out = [0.0; 5];
+        out[0] = row[..SHAFT_HARMONICS].iter().map(read).sum();
+        for (k, fam) in row[SHAFT_HARMONICS..]
+            .chunks_exact(FAULT_HARMONICS)
+            .enumerate()
+        {
+            out[k + 1] = fam.iter().map(read).sum();
+        }
+        out
+    }
+}

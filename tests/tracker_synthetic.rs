@@ -1,0 +1,74 @@
+//! Acceptance of the tacholess tracker on synthetic records with known speed
+//! (run-up, run-down, sinusoidal oscillation, the paper's Sec. 4.2
+//! rise–hold–fall quartic; outer, inner and roller faults; 0 dB SNR; 1 %
+//! slip).
+
+mod tracker_common;
+
+use axlebox::bearing::Preset;
+use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile, Tabulated};
+use axlebox::tracker::{track, TrackerOptions};
+use tracker_common::{generate, rel_rms_error, Recipe};
+
+/// The contract's bound on the relative RMS speed error (speed above 20 %
+/// of its maximum, first and last 5 % excluded).
+const MAX_REL_RMS: f64 = 0.01;
+
+fn ramp(from_rpm: f64, to_rpm: f64, duration_s: f64) -> SpeedProfile {
+    SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration_s], vec![from_rpm, to_rpm]).unwrap())
+}
+
+fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> f64 {
+    let orders = Preset::CrhAxlebox.geometry().orders();
+    let x = generate(recipe);
+    let t = track(&x, recipe.fs_hz, &orders, opts).expect("track");
+    let err = rel_rms_error(&t.time_s, &t.speed_rpm, &recipe.profile, recipe.duration_s);
+    println!(
+        "{name}: relative RMS speed error {:.4} %, confident {:.1} %, family {:?}, band {:?}, warnings {:?}",
+        100.0 * err,
+        100.0 * t.confident_fraction(),
+        t.diagnostics.dominant_family,
+        t.diagnostics.envelope_band,
+        t.warnings
+    );
+    assert!(err <= MAX_REL_RMS, "{name}: {:.3} % > 1 %", 100.0 * err);
+    err
+}
+
+#[test]
+fn run_up_outer_fault() {
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let r = Recipe::new(ramp(300.0, 3000.0, 12.0), 12.0, o.bpfo);
+    check("run-up / outer", &r, &TrackerOptions::default());
+}
+
+#[test]
+fn run_down_inner_fault() {
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let mut r = Recipe::new(ramp(3000.0, 300.0, 12.0), 12.0, o.bpfi);
+    r.modulation_order = Some(1.0);
+    r.seed = 2;
+    check("run-down / inner", &r, &TrackerOptions::default());
+}
+
+#[test]
+fn sinusoidal_oscillation_roller_fault() {
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let profile = SpeedProfile::Sinusoid(Sinusoid::new(1500.0, 400.0, 0.25, 0.0).unwrap());
+    let mut r = Recipe::new(profile, 12.0, 2.0 * o.bsf);
+    r.modulation_order = Some(o.ftf);
+    r.seed = 3;
+    check("sine / roller", &r, &TrackerOptions::default());
+}
+
+#[test]
+fn papers_outer_quartic_rise_hold_fall_60_s() {
+    let o = Preset::CrhAxlebox.geometry().orders();
+    // Sec. 4.2.1: f(t) = −0.002 t⁴ + 0.2535 t³ − 11.7572 t² + 232.4658 t − 2.0618e−4.
+    let profile = SpeedProfile::Polynomial(
+        Polynomial::new(vec![-0.002, 0.2535, -11.7572, 232.4658, -2.0618e-4], 60.0).unwrap(),
+    );
+    let mut r = Recipe::new(profile, 60.0, o.bpfo);
+    r.seed = 4;
+    check("quartic / outer", &r, &TrackerOptions::default());
+}
