@@ -21,6 +21,60 @@ pub enum Command {
     /// Simulate the 12-DOF bearing model and write its vibration (WAV or CSV)
     /// with a JSON ground-truth sidecar.
     Simulate(Box<SimulateArgs>),
+    /// Estimate the shaft speed from a vibration recording without a
+    /// tachometer (multi-order comb, Viterbi ridge, phase demodulation).
+    Speed(Box<SpeedArgs>),
+}
+
+/// `axlebox speed`
+#[derive(Debug, Args)]
+pub struct SpeedArgs {
+    /// Recording: .wav, .csv/.txt/.tsv or .mat.
+    pub input: PathBuf,
+    /// Channel of the vibration (0-based index or column name).
+    #[arg(long)]
+    pub channel: Option<String>,
+    /// MAT-file variable (`X105_DE_time`, `bearing.gs`).
+    #[arg(long)]
+    pub var: Option<String>,
+    /// Sample rate, Hz, for files that do not store one.
+    #[arg(long)]
+    pub fs_hz: Option<f64>,
+    /// Bearing preset (crh-axlebox, skf-6205, nice-mfpt, rexnord-za2115,
+    /// er16k) or a bearing TOML file: its fault orders form the comb.
+    #[arg(long)]
+    pub bearing: String,
+    /// Lowest speed to look for, rpm.
+    #[arg(long, default_value_t = 60.0)]
+    pub min_rpm: f64,
+    /// Highest speed to look for, rpm.
+    #[arg(long, default_value_t = 6000.0)]
+    pub max_rpm: f64,
+    /// Largest shaft acceleration to follow, rpm/s.
+    #[arg(long = "max-accel", default_value_t = 1000.0)]
+    pub max_accel_rpm_per_s: f64,
+    /// Fit a polynomial of this degree to the confident part (the paper
+    /// fits quartics: 4) and add a `fitted_rpm` column.
+    #[arg(long)]
+    pub fit_degree: Option<usize>,
+    /// Output CSV: `time_s,speed_rpm,confidence[,fitted_rpm]`.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Write fit coefficients and summary statistics as JSON here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write a plot of the estimate (and reference) into this directory.
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+    /// Reference speed CSV (`time_s,speed_rpm`) to compare with.
+    #[arg(long, conflicts_with = "tacho_channel")]
+    pub truth_csv: Option<PathBuf>,
+    /// Channel holding tacho pulses: its speed is the reference.
+    #[arg(long)]
+    pub tacho_channel: Option<String>,
+    /// Tacho pulses per shaft revolution.
+    #[arg(long, default_value_t = 1.0)]
+    pub pulses_per_rev: f64,
 }
 
 /// `axlebox orders`

@@ -22,6 +22,9 @@ pub enum Error {
     /// Reading a recording.
     #[error(transparent)]
     Recording(#[from] crate::io::RecordingError),
+    /// Estimating or fitting a speed curve.
+    #[error(transparent)]
+    Tracker(#[from] crate::tracker::TrackerError),
     /// Writing an output file.
     #[error(transparent)]
     Write(#[from] crate::io::WriteError),

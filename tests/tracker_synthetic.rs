@@ -8,7 +8,7 @@ mod tracker_common;
 use axlebox::bearing::Preset;
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile, Tabulated};
 use axlebox::tracker::{track, TrackerOptions};
-use tracker_common::{generate, rel_rms_error, Recipe};
+use tracker_common::{rel_rms_error, Recipe, FS_HZ};
 
 /// The contract's bound on the relative RMS speed error (speed above 20 %
 /// of its maximum, first and last 5 % excluded).
@@ -20,8 +20,8 @@ fn ramp(from_rpm: f64, to_rpm: f64, duration_s: f64) -> SpeedProfile {
 
 fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> f64 {
     let orders = Preset::CrhAxlebox.geometry().orders();
-    let x = generate(recipe);
-    let t = track(&x, recipe.fs_hz, &orders, opts).expect("track");
+    let x = recipe.samples();
+    let t = track(&x, FS_HZ, &orders, opts).expect("track");
     let err = rel_rms_error(&t.time_s, &t.speed_rpm, &recipe.profile, recipe.duration_s);
     println!(
         "{name}: relative RMS speed error {:.4} %, confident {:.1} %, family {:?}, band {:?}, warnings {:?}",
@@ -46,7 +46,7 @@ fn run_up_outer_fault() {
 fn run_down_inner_fault() {
     let o = Preset::CrhAxlebox.geometry().orders();
     let mut r = Recipe::new(ramp(3000.0, 300.0, 12.0), 12.0, o.bpfi);
-    r.modulation_order = Some(1.0);
+    r.modulation = Some((1.0, 0.5));
     r.seed = 2;
     check("run-down / inner", &r, &TrackerOptions::default());
 }
@@ -56,7 +56,7 @@ fn sinusoidal_oscillation_roller_fault() {
     let o = Preset::CrhAxlebox.geometry().orders();
     let profile = SpeedProfile::Sinusoid(Sinusoid::new(1500.0, 400.0, 0.25, 0.0).unwrap());
     let mut r = Recipe::new(profile, 12.0, 2.0 * o.bsf);
-    r.modulation_order = Some(o.ftf);
+    r.modulation = Some((o.ftf, 0.5));
     r.seed = 3;
     check("sine / roller", &r, &TrackerOptions::default());
 }

@@ -2,6 +2,7 @@
 
 mod orders;
 mod simulate;
+mod speed;
 
 use std::process::ExitCode;
 
@@ -12,5 +13,6 @@ pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
     match cli.command {
         Command::Orders(args) => orders::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Speed(args) => speed::run(&args),
     }
 }

@@ -1,116 +1,93 @@
-//! Test-signal generator for the tracker's tests, until the crate's own
-//! `synth` module lands: impacts locked to the shaft angle at a fault order
-//! with random slip, each ringing a resonance, amplitude following speed,
-//! shaft harmonics, and Gaussian noise at a given SNR.
+//! Shared pieces of the tracker's tests: synthetic records from the crate's
+//! `synth` module, and the acceptance metric.
 #![allow(dead_code)] // each test binary uses part of it
 
 use axlebox::speed::SpeedProfile;
-use rand_chacha::rand_core::{RngCore, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use axlebox::synth::{synthesize, ImpulseTrain, Modulation, NoiseLevel, ShaftHarmonic, SynthSpec};
 
-/// One synthetic record's recipe.
+/// The paper's resonator (Table 3): 15.0 kHz, damping ratio 0.050.
+pub const RESONANCE_HZ: f64 = 15_000.0;
+pub const DAMPING_RATIO: f64 = 0.05;
+/// 51.2 kHz, the rig's rate (NOTES.md).
+pub const FS_HZ: f64 = 51_200.0;
+
+/// A synthetic fault record's recipe.
 #[derive(Debug, Clone)]
 pub struct Recipe {
-    pub fs_hz: f64,
     pub duration_s: f64,
     pub profile: SpeedProfile,
-    /// Impacts per shaft revolution.
+    /// Impacts per revolution.
     pub fault_order: f64,
-    /// Amplitude modulation of the impacts at this order (shaft 1× for an
-    /// inner-race fault, cage order for a roller), depth 0.5; `None` = none.
-    pub modulation_order: Option<f64>,
-    /// Standard deviation of each impact interval, fraction of its nominal
-    /// length (random slip, cumulative).
+    /// Amplitude modulation (order, depth): shaft 1× for an inner race, the
+    /// cage order for a roller.
+    pub modulation: Option<(f64, f64)>,
+    /// Relative slip of each impact spacing.
     pub slip: f64,
     pub snr_db: f64,
-    pub resonance_hz: f64,
-    pub damping_ratio: f64,
-    /// RMS of the shaft 1× and 2× components relative to the impacts' RMS
-    /// at full speed.
-    pub shaft_ratio: f64,
+    /// Impact amplitude ∝ speed^exponent.
+    pub speed_exponent: f64,
+    /// Amplitude of the shaft 1× (2× gets half), relative to the impacts'
+    /// peak at the top speed.
+    pub shaft_amplitude: f64,
     pub seed: u64,
 }
 
 impl Recipe {
+    /// 0 dB SNR, 1 % slip, impacts following speed linearly.
     pub fn new(profile: SpeedProfile, duration_s: f64, fault_order: f64) -> Self {
         Self {
-            fs_hz: 51_200.0,
             duration_s,
             profile,
             fault_order,
-            modulation_order: None,
+            modulation: None,
             slip: 0.01,
             snr_db: 0.0,
-            resonance_hz: 15_000.0,
-            damping_ratio: 0.05,
-            shaft_ratio: 0.3,
+            speed_exponent: 1.0,
+            shaft_amplitude: 0.05,
             seed: 1,
         }
     }
-}
 
-pub fn gauss(rng: &mut ChaCha8Rng) -> f64 {
-    let u1 = (rng.next_u64() as f64 + 1.0) / (u64::MAX as f64 + 2.0);
-    let u2 = rng.next_u64() as f64 / u64::MAX as f64;
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-}
+    pub fn top_rpm(&self) -> f64 {
+        (0..=400)
+            .map(|k| self.profile.speed_rpm(self.duration_s * k as f64 / 400.0))
+            .fold(0.0, f64::max)
+    }
 
-/// Samples of the record.
-pub fn generate(r: &Recipe) -> Vec<f64> {
-    let n = (r.duration_s * r.fs_hz).round() as usize;
-    let mut rng = ChaCha8Rng::seed_from_u64(r.seed);
-    let rev: Vec<f64> = (0..n)
-        .map(|i| r.profile.revolutions(i as f64 / r.fs_hz))
-        .collect();
-    let top_rpm = (0..200)
-        .map(|k| r.profile.speed_rpm(r.duration_s * k as f64 / 199.0))
-        .fold(0.0, f64::max);
-    let mut impacts = vec![0.0; n];
-    let wr = std::f64::consts::TAU * r.resonance_hz;
-    let decay = r.damping_ratio * wr;
-    let wd = wr * (1.0 - r.damping_ratio.powi(2)).sqrt();
-    let ring_len = ((1e-3f64).ln().abs() / decay * r.fs_hz).ceil() as usize;
-    let mut theta = 0.0;
-    let mut i = 0usize;
-    let total = rev[n - 1];
-    loop {
-        theta += (1.0 + r.slip * gauss(&mut rng)) / r.fault_order;
-        if theta >= total {
-            break;
-        }
-        while rev[i + 1] < theta {
-            i += 1;
-        }
-        let frac = (theta - rev[i]) / (rev[i + 1] - rev[i]);
-        let t0 = (i as f64 + frac) / r.fs_hz;
-        let speed = r.profile.speed_rpm(t0) / top_rpm;
-        let m = r
-            .modulation_order
-            .map_or(1.0, |o| 1.0 - 0.5 * (0.5 - 0.5 * (std::f64::consts::TAU * o * theta).cos()));
-        let a = speed * m;
-        for k in i + 1..(i + 1 + ring_len).min(n) {
-            let tau = k as f64 / r.fs_hz - t0;
-            impacts[k] += a * (-decay * tau).exp() * (wd * tau).sin();
-        }
+    /// The record's samples.
+    pub fn samples(&self) -> Vec<f64> {
+        let spec = SynthSpec {
+            fs_hz: FS_HZ,
+            duration_s: self.duration_s,
+            impulses: vec![ImpulseTrain {
+                order: self.fault_order,
+                slip_fraction: self.slip,
+                resonance_hz: RESONANCE_HZ,
+                damping_ratio: DAMPING_RATIO,
+                amplitude: 1.0,
+                speed_exponent: self.speed_exponent,
+                reference_rpm: self.top_rpm(),
+                modulation: self.modulation.map(|(order, depth)| Modulation { order, depth }),
+            }],
+            shaft_harmonics: vec![
+                ShaftHarmonic {
+                    order: 1.0,
+                    amplitude: self.shaft_amplitude,
+                    phase_rad: 0.0,
+                },
+                ShaftHarmonic {
+                    order: 2.0,
+                    amplitude: 0.5 * self.shaft_amplitude,
+                    phase_rad: 0.7,
+                },
+            ],
+            noise: NoiseLevel::SnrDb {
+                snr_db: self.snr_db,
+            },
+            seed: self.seed,
+        };
+        synthesize(&spec, &self.profile).expect("valid recipe").samples
     }
-    let impact_rms_full = {
-        // RMS of the impacts where the speed is highest, as a reference.
-        let p: f64 = impacts.iter().map(|v| v * v).sum::<f64>() / n as f64;
-        p.sqrt()
-    };
-    let mut x: Vec<f64> = impacts;
-    for (k, v) in x.iter_mut().enumerate() {
-        let t = k as f64 / r.fs_hz;
-        let s = (r.profile.speed_rpm(t) / top_rpm).powi(2);
-        let ph = std::f64::consts::TAU * rev[k];
-        *v += r.shaft_ratio * impact_rms_full * s * (ph.sin() + 0.5 * (2.0 * ph + 0.7).sin());
-    }
-    let p_sig: f64 = x.iter().map(|v| v * v).sum::<f64>() / n as f64;
-    let sigma = (p_sig / 10f64.powf(r.snr_db / 10.0)).sqrt();
-    for v in x.iter_mut() {
-        *v += sigma * gauss(&mut rng);
-    }
-    x
 }
 
 /// Relative RMS speed error where the true speed exceeds 20 % of its

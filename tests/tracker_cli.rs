@@ -1,0 +1,98 @@
+//! `axlebox speed` as a black box.
+
+mod tracker_common;
+
+use std::path::Path;
+
+use assert_cmd::Command;
+use axlebox::bearing::Preset;
+use axlebox::io::WavSink;
+use axlebox::speed::{SpeedProfile, Tabulated};
+use tracker_common::{Recipe, FS_HZ};
+
+/// The contract: at least 100 rows per second of record.
+const MIN_ROWS_PER_S: f64 = 100.0;
+
+fn write_wav(path: &Path, x: &[f64]) {
+    let mut sink = WavSink::create(path, FS_HZ as u32, 1).unwrap();
+    for &v in x {
+        sink.write_frame(&[v as f32]).unwrap();
+    }
+    sink.finish().unwrap();
+}
+
+#[test]
+fn speed_writes_csv_json_and_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let duration = 6.0;
+    let profile =
+        SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration], vec![900.0, 1800.0]).unwrap());
+    let r = Recipe::new(profile, duration, o.bpfo);
+    let wav = dir.path().join("run.wav");
+    write_wav(&wav, &r.samples());
+    let truth = dir.path().join("truth.csv");
+    std::fs::write(&truth, "time_s,speed_rpm\n0,900\n6,1800\n").unwrap();
+    let csv = dir.path().join("speed.csv");
+    let json = dir.path().join("speed.json");
+    let report = dir.path().join("report");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--fit-degree", "1", "--out", csv.to_str().unwrap()])
+        .args(["--json", json.to_str().unwrap(), "--report", report.to_str().unwrap()])
+        .args(["--truth-csv", truth.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("time_s,speed_rpm,confidence,fitted_rpm"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.iter().all(|r| r.len() == 4));
+    assert!(rows.len() as f64 >= MIN_ROWS_PER_S * duration);
+    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(doc["source"], "estimated");
+    let coeffs = doc["fit"]["coefficients_rpm"].as_array().unwrap();
+    assert_eq!(coeffs.len(), 2);
+    // The ramp is 150 rpm/s from 900 rpm.
+    let slope = coeffs[0].as_f64().unwrap();
+    assert!((slope - 150.0).abs() < 1.5, "fitted slope {slope}");
+    assert!(doc["comparison"]["rel_rms_error"].as_f64().unwrap() < 0.01);
+    assert!(report.join("speed.png").exists());
+}
+
+#[test]
+fn speed_without_fit_has_three_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let r = Recipe::new(SpeedProfile::Constant { speed_rpm: 1200.0 }, 3.0, o.bpfi);
+    let wav = dir.path().join("const.wav");
+    write_wav(&wav, &r.samples());
+    let csv = dir.path().join("speed.csv");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--out", csv.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().next(), Some("time_s,speed_rpm,confidence"));
+    assert!(text.lines().count() as f64 - 1.0 >= MIN_ROWS_PER_S * 3.0);
+}
+
+#[test]
+fn bad_range_is_a_usage_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = dir.path().join("x.wav");
+    write_wav(&wav, &vec![0.0; 51_200]);
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--min-rpm", "500", "--max-rpm", "400", "--out"])
+        .arg(dir.path().join("s.csv"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("max_rpm"));
+}
