@@ -11,10 +11,12 @@
 //! charts render identically on a machine with no fonts installed.
 
 mod axes;
+mod base64;
 pub mod envelope;
 mod error;
 pub mod font;
 mod heatmap;
+pub mod html;
 mod lines;
 mod png;
 mod spectrum;
