@@ -1,0 +1,86 @@
+//! What to simulate: the `[simulation]` table of a case file, or the flags of
+//! `axlebox simulate`. File units follow the paper (mm, rpm, Hz, s).
+
+use crate::model::{FaultKind, Side, Variant};
+use crate::solver::Method;
+use crate::speed::SpeedSpec;
+
+/// The paper's simulation rate, Hz (Sec. 3.3: "a sampling frequency of
+/// 512000 Hz"); also the default output rate.
+pub const PAPER_FS_HZ: f64 = 512_000.0;
+
+/// Default Dormand–Prince relative tolerance: NOTES found the mean step
+/// (~1e-5 s) set by the fault edges, not the tolerance, so a tight value
+/// costs little.
+pub const DEFAULT_DOPRI_RTOL: f64 = 1e-6;
+/// Default Dormand–Prince absolute tolerance, m and m/s: contact
+/// deflections are ~0.04–1 µm, so 1e-12 m resolves them to 1e-4–1e-6.
+pub const DEFAULT_DOPRI_ATOL: f64 = 1e-12;
+
+/// Additive measurement noise on the recorded channels.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseSpec {
+    /// Signal-to-noise ratio over the record, dB (signal power of the
+    /// analysed channel over noise power).
+    pub snr_db: f64,
+    /// How the noise amplitude varies along the record.
+    pub envelope: NoiseEnvelope,
+}
+
+/// Time course of the noise amplitude.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NoiseEnvelope {
+    /// Stationary white noise.
+    Constant,
+    /// Amplitude proportional to shaft speed: the site noise of Sec. 4.2
+    /// "also underwent the same process" as the speed (Fig. 16b).
+    FollowsSpeed,
+}
+
+/// A complete simulation request.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// Bearing preset or bearing file (dynamic-model tables required for a
+    /// file; `crh-axlebox` carries Tables 1–3).
+    pub bearing: String,
+    /// Model variant.
+    #[serde(default)]
+    pub variant: Variant,
+    /// Fault type.
+    pub fault: FaultKind,
+    /// Fault width L0, mm (ignored for a healthy bearing).
+    #[serde(default = "default_fault_size_mm")]
+    pub fault_size_mm: f64,
+    /// Faulty bearing.
+    #[serde(default)]
+    pub fault_bearing: Side,
+    /// Fault centre angle, degrees (default: centre of the load zone).
+    #[serde(default)]
+    pub fault_angle_deg: Option<f64>,
+    /// Shaft speed profile.
+    pub speed: SpeedSpec,
+    /// Record length, s.
+    pub duration_s: f64,
+    /// Output sampling rate, Hz.
+    #[serde(default = "default_fs_hz")]
+    pub fs_hz: f64,
+    /// Integrator.
+    #[serde(default)]
+    pub integrator: Method,
+    /// Optional measurement noise.
+    #[serde(default)]
+    pub noise: Option<NoiseSpec>,
+    /// Seed of every random draw (noise).
+    #[serde(default)]
+    pub seed: u64,
+}
+
+fn default_fault_size_mm() -> f64 {
+    1.0
+}
+fn default_fs_hz() -> f64 {
+    PAPER_FS_HZ
+}
