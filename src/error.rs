@@ -25,6 +25,9 @@ pub enum Error {
     /// Writing an output file.
     #[error(transparent)]
     Write(#[from] crate::io::WriteError),
+    /// Drawing a chart or building a report page.
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
     /// Arguments that contradict each other.
     #[error("{0}")]
     Usage(String),
@@ -34,9 +37,14 @@ impl Error {
     /// Process exit status: 1 when a valid request failed while running (the
     /// integration diverged, an output could not be written), 2 for bad input.
     pub fn exit_code(&self) -> u8 {
+        use crate::report::ReportError as R;
         use crate::simulation::SimulationError as S;
         match self {
             Error::Simulation(S::Solver(_) | S::Write(_)) | Error::Write(_) => 1,
+            // Data a chart cannot draw came from the input; anything else
+            // (font, drawing, encoding, writing) failed while running.
+            Error::Report(R::InvalidInput { .. }) => 2,
+            Error::Report(_) => 1,
             _ => 2,
         }
     }

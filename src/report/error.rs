@@ -1,7 +1,5 @@
 //! Errors of the report layer.
 
-use std::path::PathBuf;
-
 /// Anything that can go wrong while drawing a chart, building a page or
 /// writing either to disk.
 #[derive(Debug, thiserror::Error)]
@@ -36,15 +34,9 @@ pub enum ReportError {
         #[source]
         source: image::ImageError,
     },
-    /// Writing an output file failed.
-    #[error("{path}: cannot write: {source}")]
-    Write {
-        /// The file that was to be written.
-        path: PathBuf,
-        /// The operating system's error.
-        #[source]
-        source: std::io::Error,
-    },
+    /// Writing an output file failed (the error names the file).
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
 }
 
 impl ReportError {

@@ -1,10 +1,8 @@
 //! From a plotters drawing to PNG bytes, and from bytes to a file that is
 //! either complete or absent.
 
-use std::fs;
 use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::path::Path;
 
 use image::codecs::png::PngEncoder;
 use image::{ColorType, ImageEncoder};
@@ -13,6 +11,7 @@ use plotters::prelude::{BitMapBackend, DrawingArea, IntoDrawingArea};
 
 use super::style::{SizePx, BACKGROUND};
 use super::ReportError;
+use crate::io::AtomicFile;
 
 /// The canvas every chart draws on: an RGB buffer in memory.
 pub(crate) type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
@@ -48,55 +47,23 @@ pub(crate) fn encode_rgb(
     Ok(png)
 }
 
-/// Distinguishes temp files of concurrent writers in one process.
-static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
-
-/// Writes `bytes` to `path` atomically: to a temporary file in the same
-/// directory, flushed to disk, then renamed over `path`. A reader sees the old
-/// file or the new one, never half of one; on failure the temporary file is
-/// removed and the error names `path`.
+/// Writes `bytes` to `path` atomically with [`AtomicFile`]: to a temporary
+/// file in the same directory, flushed to disk, then renamed over `path`. A
+/// reader sees the old file or the new one, never half of one; on failure
+/// the temporary file is removed and the error names `path`.
 ///
 /// Works for any output (PNG, HTML); the name says what it is mostly for.
 pub fn write_png(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
-    let error = |source| ReportError::Write {
-        path: path.to_path_buf(),
-        source,
-    };
-    let temp = temp_path(path).map_err(error)?;
-    let result = write_then_rename(&temp, path, bytes);
-    if result.is_err() {
-        // Best effort: the temp file may not even exist if creating it failed.
-        let _ = fs::remove_file(&temp);
-    }
-    result.map_err(error)
-}
-
-/// `dir/.name.<pid>.<n>.tmp` next to `path`.
-fn temp_path(path: &Path) -> std::io::Result<PathBuf> {
-    let name = path.file_name().ok_or_else(|| {
-        std::io::Error::new(std::io::ErrorKind::InvalidInput, "path has no file name")
-    })?;
-    let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
-    let mut temp_name = std::ffi::OsString::from(".");
-    temp_name.push(name);
-    temp_name.push(format!(".{}.{n}.tmp", std::process::id()));
-    Ok(path.with_file_name(temp_name))
-}
-
-fn write_then_rename(temp: &Path, path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let mut file = fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(temp)?;
-    file.write_all(bytes)?;
-    file.sync_all()?;
-    drop(file);
-    fs::rename(temp, path)
+    let mut file = AtomicFile::create(path)?;
+    file.write_all(bytes).map_err(|e| file.io_error(e))?;
+    file.commit()?;
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::fs;
 
     fn entries(dir: &Path) -> Vec<String> {
         let mut names: Vec<String> = fs::read_dir(dir)
