@@ -21,6 +21,9 @@ pub enum Command {
     /// Simulate the 12-DOF bearing model and write its vibration (WAV or CSV)
     /// with a JSON ground-truth sidecar.
     Simulate(Box<SimulateArgs>),
+    /// Run the paper's experiments (cases/*.toml), write reports, and exit
+    /// non-zero when a gated check fails.
+    Replicate(ReplicateArgs),
     /// Estimate the shaft speed from a vibration recording without a
     /// tachometer (multi-order comb, Viterbi ridge, phase demodulation).
     Speed(Box<SpeedArgs>),
@@ -194,6 +197,25 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub csv: bool,
     /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// `axlebox replicate`
+#[derive(Debug, Args)]
+pub struct ReplicateArgs {
+    /// A case id (file stem in cases/), a case file, or `all`.
+    pub case: String,
+    /// Worker threads [default: all cores].
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Output directory for result.json, reports and summary.json.
+    #[arg(long, default_value = "reports")]
+    pub out: PathBuf,
+    /// Directory holding the case files [default: cases].
+    #[arg(long)]
+    pub cases_dir: Option<PathBuf>,
+    /// No progress bars.
     #[arg(long)]
     pub quiet: bool,
 }

@@ -31,6 +31,12 @@ pub enum Error {
     /// Drawing a chart or building a report page.
     #[error(transparent)]
     Report(#[from] crate::report::ReportError),
+    /// The order analysis.
+    #[error(transparent)]
+    Analysis(#[from] crate::signal::AnalysisError),
+    /// A replication run.
+    #[error(transparent)]
+    Replication(#[from] crate::replication::ReplicationError),
     /// Arguments that contradict each other.
     #[error("{0}")]
     Usage(String),

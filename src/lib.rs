@@ -7,6 +7,7 @@ mod error;
 pub mod io;
 pub mod model;
 pub mod reference;
+pub mod replication;
 pub mod report;
 pub mod signal;
 pub mod simulation;

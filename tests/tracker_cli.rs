@@ -40,7 +40,12 @@ fn speed_writes_csv_json_and_report() {
         .unwrap()
         .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
         .args(["--fit-degree", "1", "--out", csv.to_str().unwrap()])
-        .args(["--json", json.to_str().unwrap(), "--report", report.to_str().unwrap()])
+        .args([
+            "--json",
+            json.to_str().unwrap(),
+            "--report",
+            report.to_str().unwrap(),
+        ])
         .args(["--truth-csv", truth.to_str().unwrap()])
         .assert()
         .success();
@@ -52,7 +57,8 @@ fn speed_writes_csv_json_and_report() {
         .collect();
     assert!(rows.iter().all(|r| r.len() == 4));
     assert!(rows.len() as f64 >= MIN_ROWS_PER_S * duration);
-    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(doc["source"], "estimated");
     let coeffs = doc["fit"]["coefficients_rpm"].as_array().unwrap();
     assert_eq!(coeffs.len(), 2);

@@ -52,14 +52,22 @@ fn speed_above_the_range_is_flagged() {
         ..TrackerOptions::default()
     };
     let t = track(&r.samples(), FS_HZ, &o, &opts).unwrap();
-    let above = t.flags.iter().filter(|f| **f == RowFlag::AboveRange).count();
+    let above = t
+        .flags
+        .iter()
+        .filter(|f| **f == RowFlag::AboveRange)
+        .count();
     println!(
         "above range: confident {:.1} %, above-range rows {above}, warnings {:?}",
         100.0 * t.confident_fraction(),
         t.warnings
     );
     assert!(t.confident_fraction() <= OUT_OF_RANGE_MAX_CONFIDENT);
-    assert!(t.warnings.iter().any(|w| w.contains("--max-rpm")), "{:?}", t.warnings);
+    assert!(
+        t.warnings.iter().any(|w| w.contains("--max-rpm")),
+        "{:?}",
+        t.warnings
+    );
 }
 
 #[test]
@@ -77,5 +85,9 @@ fn speed_below_the_range_is_flagged() {
         t.warnings
     );
     assert!(t.confident_fraction() <= OUT_OF_RANGE_MAX_CONFIDENT);
-    assert!(t.warnings.iter().any(|w| w.contains("--min-rpm")), "{:?}", t.warnings);
+    assert!(
+        t.warnings.iter().any(|w| w.contains("--min-rpm")),
+        "{:?}",
+        t.warnings
+    );
 }

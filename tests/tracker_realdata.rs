@@ -16,15 +16,51 @@ const MIN_CONFIDENT: f64 = 0.8;
 
 /// (file under converted/, bearing, stated rpm): README env ≥ 20.
 const FILES: &[(&str, Preset, f64)] = &[
-    ("cwru/12k_Drive_End_IR007_0_105_DE.wav", Preset::Skf6205, 1797.0),
-    ("cwru/12k_Drive_End_IR014_0_169_DE.wav", Preset::Skf6205, 1796.0),
-    ("cwru/12k_Drive_End_IR021_0_209_DE.wav", Preset::Skf6205, 1797.0),
-    ("cwru/12k_Drive_End_IR021_1_210_DE.wav", Preset::Skf6205, 1774.0),
-    ("cwru/12k_Drive_End_OR007@12_0_156_DE.wav", Preset::Skf6205, 1797.0),
-    ("cwru/12k_Drive_End_OR007@3_0_144_DE.wav", Preset::Skf6205, 1797.0),
-    ("cwru/12k_Drive_End_OR007@6_0_130_DE.wav", Preset::Skf6205, 1796.0),
-    ("cwru/12k_Drive_End_OR021@6_0_234_DE.wav", Preset::Skf6205, 1796.0),
-    ("cwru/12k_Drive_End_OR021@6_1_235_DE.wav", Preset::Skf6205, 1771.0),
+    (
+        "cwru/12k_Drive_End_IR007_0_105_DE.wav",
+        Preset::Skf6205,
+        1797.0,
+    ),
+    (
+        "cwru/12k_Drive_End_IR014_0_169_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "cwru/12k_Drive_End_IR021_0_209_DE.wav",
+        Preset::Skf6205,
+        1797.0,
+    ),
+    (
+        "cwru/12k_Drive_End_IR021_1_210_DE.wav",
+        Preset::Skf6205,
+        1774.0,
+    ),
+    (
+        "cwru/12k_Drive_End_OR007@12_0_156_DE.wav",
+        Preset::Skf6205,
+        1797.0,
+    ),
+    (
+        "cwru/12k_Drive_End_OR007@3_0_144_DE.wav",
+        Preset::Skf6205,
+        1797.0,
+    ),
+    (
+        "cwru/12k_Drive_End_OR007@6_0_130_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "cwru/12k_Drive_End_OR021@6_0_234_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "cwru/12k_Drive_End_OR021@6_1_235_DE.wav",
+        Preset::Skf6205,
+        1771.0,
+    ),
     ("mfpt/InnerRaceFault_vload_1.wav", Preset::NiceMfpt, 1500.0),
     ("mfpt/InnerRaceFault_vload_5.wav", Preset::NiceMfpt, 1500.0),
     ("mfpt/InnerRaceFault_vload_7.wav", Preset::NiceMfpt, 1500.0),
@@ -36,15 +72,51 @@ const FILES: &[(&str, Preset, f64)] = &[
 /// The others (README env < 20 for every fault order, or healthy): tracked
 /// and reported, not gated.
 const UNGATED: &[(&str, Preset, f64)] = &[
-    ("cwru/12k_Drive_End_B007_0_118_DE.wav", Preset::Skf6205, 1796.0),
-    ("cwru/12k_Drive_End_B014_0_185_DE.wav", Preset::Skf6205, 1796.0),
-    ("cwru/12k_Drive_End_B021_0_222_DE.wav", Preset::Skf6205, 1796.0),
-    ("cwru/12k_Drive_End_B021_1_223_DE.wav", Preset::Skf6205, 1774.0),
-    ("cwru/12k_Drive_End_OR014@6_0_197_DE.wav", Preset::Skf6205, 1796.0),
-    ("ims/2003.10.22.12.06.24_ch1.wav", Preset::RexnordZa2115, 2000.0),
-    ("ims/2003.10.22.12.06.24_ch3.wav", Preset::RexnordZa2115, 2000.0),
-    ("ims/2003.10.22.12.06.24_ch5.wav", Preset::RexnordZa2115, 2000.0),
-    ("ims/2003.10.22.12.06.24_ch7.wav", Preset::RexnordZa2115, 2000.0),
+    (
+        "cwru/12k_Drive_End_B007_0_118_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "cwru/12k_Drive_End_B014_0_185_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "cwru/12k_Drive_End_B021_0_222_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "cwru/12k_Drive_End_B021_1_223_DE.wav",
+        Preset::Skf6205,
+        1774.0,
+    ),
+    (
+        "cwru/12k_Drive_End_OR014@6_0_197_DE.wav",
+        Preset::Skf6205,
+        1796.0,
+    ),
+    (
+        "ims/2003.10.22.12.06.24_ch1.wav",
+        Preset::RexnordZa2115,
+        2000.0,
+    ),
+    (
+        "ims/2003.10.22.12.06.24_ch3.wav",
+        Preset::RexnordZa2115,
+        2000.0,
+    ),
+    (
+        "ims/2003.10.22.12.06.24_ch5.wav",
+        Preset::RexnordZa2115,
+        2000.0,
+    ),
+    (
+        "ims/2003.10.22.12.06.24_ch7.wav",
+        Preset::RexnordZa2115,
+        2000.0,
+    ),
 ];
 
 /// (median of confident rows, confident fraction, family).
@@ -70,7 +142,10 @@ fn estimate(dir: &Path, file: &str, preset: Preset) -> (f64, f64, String) {
 
 #[test]
 fn constant_speed_recordings_within_one_percent() {
-    let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/realdata/converted"));
+    let dir = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/realdata/converted"
+    ));
     if !dir.exists() {
         println!("skipped: {} is absent", dir.display());
         return;
@@ -92,5 +167,8 @@ fn constant_speed_recordings_within_one_percent() {
             }
         }
     }
-    assert!(failures.is_empty(), "outside 1 % or not confident: {failures:?}");
+    assert!(
+        failures.is_empty(),
+        "outside 1 % or not confident: {failures:?}"
+    );
 }

@@ -14,9 +14,8 @@ fn noisy_pulse_train_gives_the_speed() {
     let fs = 51_200.0;
     let duration = 4.0;
     let ppr = 4.0;
-    let profile = SpeedProfile::Tabulated(
-        Tabulated::new(vec![0.0, duration], vec![600.0, 3000.0]).unwrap(),
-    );
+    let profile =
+        SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration], vec![600.0, 3000.0]).unwrap());
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
     let n = (duration * fs) as usize;
     // 5 V pulses, 30 % duty, first-order edges (time constant 2 samples),
@@ -54,6 +53,9 @@ fn noisy_pulse_train_gives_the_speed() {
     // Midpoint speeds of a linear ramp equal the interval means.
     for (&t, &w) in tacho.time_s.iter().zip(&tacho.speed_rpm) {
         let truth = profile.speed_rpm(t);
-        assert!(((w - truth) / truth).abs() < REL_TOL, "t {t}: {w} vs {truth}");
+        assert!(
+            ((w - truth) / truth).abs() < REL_TOL,
+            "t {t}: {w} vs {truth}"
+        );
     }
 }

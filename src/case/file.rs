@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use super::{CaseError, Check};
 use crate::model::Variant;
+use crate::signal::OrderMethod;
 use crate::simulation::SimulationSpec;
 
 /// Where the analysis takes the shaft speed from.
@@ -14,16 +15,6 @@ pub enum SpeedSource {
     True,
     /// Estimated from the vibration alone (tacholess tracker).
     Estimated,
-}
-
-/// Order-spectrum method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SpectrumMethod {
-    /// Envelope resampled on a uniform shaft-angle grid, then FFT.
-    ComputedOrderTracking,
-    /// Angle–time (order–frequency) map integrated over the band, Eqs. 20–21.
-    AngleTime,
 }
 
 /// A simulated channel to analyse.
@@ -62,7 +53,7 @@ pub struct AnalysisSpec {
     pub speed: SpeedSource,
     /// Spectrum method (default computed order tracking).
     #[serde(default = "default_method")]
-    pub method: SpectrumMethod,
+    pub method: OrderMethod,
     /// Fixed demodulation band, Hz (default: chosen by the kurtogram).
     #[serde(default)]
     pub band_hz: Option<[f64; 2]>,
@@ -77,8 +68,8 @@ pub struct AnalysisSpec {
 fn default_channel() -> AnalysedChannel {
     AnalysedChannel::RightOuterY
 }
-fn default_method() -> SpectrumMethod {
-    SpectrumMethod::ComputedOrderTracking
+fn default_method() -> OrderMethod {
+    OrderMethod::ComputedOrderTracking
 }
 fn default_refit() -> Refit {
     Refit::None

@@ -13,6 +13,5 @@ mod file;
 pub use check::{Check, CheckKind, Family, Metric};
 pub use error::CaseError;
 pub use file::{
-    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, Refit, SpectrumMethod, SpeedSource,
-    SweepSpec,
+    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, Refit, SpeedSource, SweepSpec,
 };

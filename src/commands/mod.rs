@@ -1,6 +1,7 @@
 //! One module per subcommand; `run` dispatches.
 
 mod orders;
+mod replicate;
 mod simulate;
 mod speed;
 
@@ -13,6 +14,7 @@ pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
     match cli.command {
         Command::Orders(args) => orders::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Replicate(args) => replicate::run(&args),
         Command::Speed(args) => speed::run(&args),
     }
 }

@@ -41,14 +41,27 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
 
     write_csv(&args.out, &est)?;
     if let Some(path) = &args.json {
-        let summary = Summary::new(args, &rec.channel, rec.fs_hz, &bearing.name, &est, &opts, comparison.as_ref());
+        let summary = Summary::new(
+            args,
+            &rec.channel,
+            rec.fs_hz,
+            &bearing.name,
+            &est,
+            &opts,
+            comparison.as_ref(),
+        );
         write_json(path, &summary)?;
     }
     if let Some(dir) = &args.report {
         std::fs::create_dir_all(dir).map_err(|source| {
-            axlebox::Error::Usage(format!("{}: cannot create report directory: {source}", dir.display()))
+            axlebox::Error::Usage(format!(
+                "{}: cannot create report directory: {source}",
+                dir.display()
+            ))
         })?;
-        let refpts = reference.as_ref().map(|(kind, _, pts)| (pts.as_slice(), kind.as_str()));
+        let refpts = reference
+            .as_ref()
+            .map(|(kind, _, pts)| (pts.as_slice(), kind.as_str()));
         plot_track(&est, refpts, &dir.join(REPORT_PLOT))?;
     }
 
@@ -91,14 +104,23 @@ fn reference_curve(
         };
         let rec = read_recording(&args.input, &tacho_read)?;
         let tacho = tacho_speed(&rec.samples, rec.fs_hz, args.pulses_per_rev)?;
-        let pts = tacho.time_s.iter().copied().zip(tacho.speed_rpm.iter().copied()).collect();
+        let pts = tacho
+            .time_s
+            .iter()
+            .copied()
+            .zip(tacho.speed_rpm.iter().copied())
+            .collect();
         return Ok(Some(("tacho".to_string(), tacho.to_profile()?, pts)));
     }
     if let Some(path) = &args.truth_csv {
         let table = Tabulated::from_csv(path)?;
         let (t, w) = table.knots();
         let pts = t.iter().copied().zip(w.iter().copied()).collect();
-        return Ok(Some(("truth".to_string(), SpeedProfile::Tabulated(table), pts)));
+        return Ok(Some((
+            "truth".to_string(),
+            SpeedProfile::Tabulated(table),
+            pts,
+        )));
     }
     Ok(None)
 }
@@ -224,7 +246,11 @@ impl<'a> Summary<'a> {
             .map(|(w, _)| *w)
             .collect();
         let speed_rpm = if confident.is_empty() {
-            Stats { min: 0.0, max: 0.0, mean: 0.0 }
+            Stats {
+                min: 0.0,
+                max: 0.0,
+                mean: 0.0,
+            }
         } else {
             Stats {
                 min: confident.iter().copied().fold(f64::INFINITY, f64::min),
@@ -246,7 +272,11 @@ impl<'a> Summary<'a> {
             flagged_intervals: est
                 .flagged_intervals()
                 .into_iter()
-                .map(|(start_s, end_s, reason)| Flagged { start_s, end_s, reason })
+                .map(|(start_s, end_s, reason)| Flagged {
+                    start_s,
+                    end_s,
+                    reason,
+                })
                 .collect(),
             warnings: &est.warnings,
             envelope_band: est.diagnostics.envelope_band,

@@ -157,7 +157,9 @@ impl Comb {
         tfrs: &[Tfr],
         choice: &TfrChoice,
     ) -> Self {
-        let families: Vec<Family> = std::iter::once(Family::Shaft).chain(Family::FAULTS).collect();
+        let families: Vec<Family> = std::iter::once(Family::Shaft)
+            .chain(Family::FAULTS)
+            .collect();
         let per_speed: usize = families.iter().map(|f| f.harmonics()).sum();
         let mut lookups = Vec::with_capacity(grid.speed_rpm.len() * per_speed);
         for (j, &rpm) in grid.speed_rpm.iter().enumerate() {
@@ -190,7 +192,10 @@ impl Comb {
             Some(l) => tfrs[l.tfr as usize].at(frame, l.bin, l.frac),
             None => 0.0,
         };
-        for (o, row) in out.iter_mut().zip(self.lookups.chunks_exact(self.per_speed)) {
+        for (o, row) in out
+            .iter_mut()
+            .zip(self.lookups.chunks_exact(self.per_speed))
+        {
             let (shaft, faults) = row.split_at(SHAFT_HARMONICS);
             let shaft: f32 = shaft.iter().map(read).sum();
             let best = faults

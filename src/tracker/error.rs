@@ -8,10 +8,14 @@ pub enum TrackerError {
     #[error("speed tracker: sample {index} is not a finite number")]
     NonFinite { index: usize },
     /// The record is too short to hold one analysis window.
-    #[error("speed tracker: the record lasts {duration_s:.3} s; at least {needed_s:.3} s are needed")]
+    #[error(
+        "speed tracker: the record lasts {duration_s:.3} s; at least {needed_s:.3} s are needed"
+    )]
     TooShort { duration_s: f64, needed_s: f64 },
     /// Too few confident points for the requested polynomial fit.
-    #[error("speed fit: degree {degree} needs more than {degree} confident points, found {points}")]
+    #[error(
+        "speed fit: degree {degree} needs more than {degree} confident points, found {points}"
+    )]
     FitUnderdetermined { degree: usize, points: usize },
     /// The tacho channel shows fewer than two pulses.
     #[error("tacho channel: found {edges} pulse edge(s); at least 2 are needed (is this the tacho channel, and does the shaft turn?)")]

@@ -13,8 +13,7 @@ use super::ridge::{viterbi, Transition};
 use super::spectrum::Spectrum;
 use super::tfr::{FrameSpec, Tfr};
 use super::{
-    fit, Refinement, RowFlag, SpeedTrack, TrackDiagnostics, TrackerError, TrackerOptions,
-    CONFIDENT,
+    fit, Refinement, RowFlag, SpeedTrack, TrackDiagnostics, TrackerError, TrackerOptions, CONFIDENT,
 };
 
 /// The likelihood is also evaluated this factor below `min_rpm` and above
@@ -98,7 +97,11 @@ pub fn track(
         let centre_rpm = top_rpm / std::f64::consts::SQRT_2;
         let window_s = opts.window_revolutions * 60.0 / centre_rpm;
         for (spec, order, nyq_limit) in [
-            (&env_spec, max_order(orders, Source::Envelope), 0.5 * env_rate),
+            (
+                &env_spec,
+                max_order(orders, Source::Envelope),
+                0.5 * env_rate,
+            ),
             (&raw_spec, max_order(orders, Source::Raw), nyquist),
         ] {
             let cut = (order * top_rpm / 60.0).min(PASSBAND_OF_NYQUIST * nyq_limit);

@@ -87,7 +87,11 @@ fn draw(
             .label(label.to_string())
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK));
     }
-    let estimate = track.time_s.iter().copied().zip(track.speed_rpm.iter().copied());
+    let estimate = track
+        .time_s
+        .iter()
+        .copied()
+        .zip(track.speed_rpm.iter().copied());
     chart
         .draw_series(LineSeries::new(estimate, BLUE.stroke_width(1)))
         .map_err(|x| e(&x))?
@@ -121,7 +125,11 @@ fn draw(
         .label_style((FONT, 16))
         .draw()
         .map_err(|x| e(&x))?;
-    let c = track.time_s.iter().copied().zip(track.confidence.iter().copied());
+    let c = track
+        .time_s
+        .iter()
+        .copied()
+        .zip(track.confidence.iter().copied());
     conf.draw_series(LineSeries::new(c, GREEN.stroke_width(1)))
         .map_err(|x| e(&x))?;
     root.present().map_err(|x| e(&x))?;

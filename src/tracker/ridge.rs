@@ -148,7 +148,9 @@ mod tests {
             }
             score = next;
         }
-        let mut j = (0..n).max_by(|&x, &y| score[x].total_cmp(&score[y])).unwrap();
+        let mut j = (0..n)
+            .max_by(|&x, &y| score[x].total_cmp(&score[y]))
+            .unwrap();
         let mut path = vec![0; frames];
         for f in (0..frames).rev() {
             path[f] = j;

@@ -66,9 +66,7 @@ impl Tfr {
         let df_hz = rate_hz / n_fft as f64;
         let n_bins = ((spec.max_hz / df_hz).floor() as usize).clamp(2, n_fft / 2 + 1);
         let window: Vec<f64> = (0..n_win)
-            .map(|i| {
-                0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / n_win as f64).cos()
-            })
+            .map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / n_win as f64).cos())
             .collect();
         let fft = planner.plan_fft_forward(n_fft);
         let mut buf = fft.make_input_vec();

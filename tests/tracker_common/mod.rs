@@ -67,7 +67,9 @@ impl Recipe {
                 amplitude: 1.0,
                 speed_exponent: self.speed_exponent,
                 reference_rpm: self.top_rpm(),
-                modulation: self.modulation.map(|(order, depth)| Modulation { order, depth }),
+                modulation: self
+                    .modulation
+                    .map(|(order, depth)| Modulation { order, depth }),
             }],
             shaft_harmonics: vec![
                 ShaftHarmonic {
@@ -86,14 +88,21 @@ impl Recipe {
             },
             seed: self.seed,
         };
-        synthesize(&spec, &self.profile).expect("valid recipe").samples
+        synthesize(&spec, &self.profile)
+            .expect("valid recipe")
+            .samples
     }
 }
 
 /// Relative RMS speed error where the true speed exceeds 20 % of its
 /// maximum, first and last 5 % of the record excluded (the acceptance
 /// metric): sqrt(mean(((est − true)/true)²)).
-pub fn rel_rms_error(time_s: &[f64], est_rpm: &[f64], profile: &SpeedProfile, duration_s: f64) -> f64 {
+pub fn rel_rms_error(
+    time_s: &[f64],
+    est_rpm: &[f64],
+    profile: &SpeedProfile,
+    duration_s: f64,
+) -> f64 {
     let truth: Vec<f64> = time_s.iter().map(|&t| profile.speed_rpm(t)).collect();
     let top = truth.iter().copied().fold(0.0, f64::max);
     let (mut sum, mut count) = (0.0, 0usize);

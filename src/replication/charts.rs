@@ -1,0 +1,172 @@
+//! The charts of one run, drawn while its samples are still in memory.
+
+use super::outcome::SpeedComparison;
+use crate::bearing::CharacteristicOrders;
+use crate::report::{
+    lines, order_spectrum, waveform, Channel, Frame, LegendPosition, LinesChart, OrderFamily, Peak,
+    ReportError, Series, SpectrumChart, Stroke, WaveformChart,
+};
+use crate::signal::Analysis;
+use crate::speed::SpeedProfile;
+
+/// A rendered chart and its caption.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chart {
+    /// Caption under the image.
+    pub caption: String,
+    /// PNG bytes.
+    pub png: Vec<u8>,
+}
+
+/// Rows per second of the true-speed trace in the speed chart.
+const SPEED_TRACE_RATE_HZ: f64 = 50.0;
+
+/// Waveform, speed and order-spectrum charts of a run.
+pub struct RunCharts<'a> {
+    /// Label of the run ("paper, L0 = 1 mm").
+    pub label: &'a str,
+    /// The analysed channel.
+    pub samples: &'a [f64],
+    /// Its rate, Hz.
+    pub fs_hz: f64,
+    /// The channel's name.
+    pub channel: &'a str,
+    /// The simulated speed.
+    pub truth: &'a SpeedProfile,
+    /// Estimated speed, when the analysis estimated it.
+    pub speed: Option<&'a SpeedComparison>,
+    /// The analysis.
+    pub analysis: &'a Analysis,
+    /// Theory orders.
+    pub orders: &'a CharacteristicOrders,
+}
+
+impl RunCharts<'_> {
+    /// Renders the charts.
+    pub fn render(&self) -> Result<Vec<Chart>, ReportError> {
+        let mut charts = Vec::new();
+        let wave = waveform(
+            &WaveformChart {
+                frame: Frame::new(
+                    &format!("Vibration ({})", self.label),
+                    "time, s",
+                    "acceleration, m/s²",
+                ),
+                start_s: 0.0,
+                fs_hz: self.fs_hz,
+            },
+            &[Channel {
+                name: self.channel,
+                samples: self.samples,
+            }],
+        )?;
+        charts.push(Chart {
+            caption: format!(
+                "Time waveform of {} (min/max per pixel column)",
+                self.channel
+            ),
+            png: wave,
+        });
+
+        let duration = self.samples.len() as f64 / self.fs_hz;
+        let n = (duration * SPEED_TRACE_RATE_HZ).ceil() as usize + 1;
+        let t: Vec<f64> = (0..n)
+            .map(|i| (i as f64 / SPEED_TRACE_RATE_HZ).min(duration))
+            .collect();
+        let w: Vec<f64> = t.iter().map(|&x| self.truth.speed_rpm(x)).collect();
+        let mut series = vec![Series {
+            name: "input (simulated)",
+            x: &t,
+            y: &w,
+            stroke: Stroke::Solid,
+        }];
+        if let Some(s) = self.speed {
+            series.push(Series {
+                name: "estimated from vibration",
+                x: &s.time_s,
+                y: &s.estimated_rpm,
+                stroke: Stroke::Solid,
+            });
+            if !s.fitted_rpm.is_empty() {
+                series.push(Series {
+                    name: "fitted polynomial",
+                    x: &s.time_s,
+                    y: &s.fitted_rpm,
+                    stroke: Stroke::Dashed,
+                });
+            }
+        }
+        let speed_png = lines(
+            &LinesChart {
+                frame: Frame::new(
+                    &format!("Shaft speed ({})", self.label),
+                    "time, s",
+                    "speed, rpm",
+                ),
+                legend: LegendPosition::LowerRight,
+                ..LinesChart::default()
+            },
+            &series,
+        )?;
+        charts.push(Chart {
+            caption: "Shaft speed profile".into(),
+            png: speed_png,
+        });
+
+        let a = self.analysis;
+        let peaks: Vec<Peak> = a
+            .faults
+            .iter()
+            .flat_map(|f| f.harmonics.iter())
+            .filter(|h| h.significant)
+            .map(|h| Peak {
+                order: h.found_order,
+                amplitude: h.amplitude,
+            })
+            .collect();
+        let o = self.orders;
+        let families = vec![
+            OrderFamily {
+                name: "BPFO".into(),
+                order: o.bpfo,
+                harmonics: 3,
+            },
+            OrderFamily {
+                name: "BPFI".into(),
+                order: o.bpfi,
+                harmonics: 3,
+            },
+            OrderFamily {
+                name: "BSF".into(),
+                order: o.bsf,
+                harmonics: 3,
+            },
+        ];
+        let spectrum = order_spectrum(
+            &SpectrumChart {
+                frame: Frame::new(
+                    &format!(
+                        "Order spectrum ({}, {:?}, band {:.0}-{:.0} Hz)",
+                        self.label, a.method, a.band_hz.0, a.band_hz.1
+                    ),
+                    "order (multiples of shaft speed)",
+                    "amplitude of the normalised squared envelope",
+                ),
+                order_range: Some((0.0, a.max_order)),
+                families,
+            },
+            &a.spectrum.order,
+            &a.spectrum.amplitude,
+            &peaks,
+        )?;
+        charts.push(Chart {
+            caption: format!(
+                "Envelope order spectrum; verdict `{}` (confidence {:.2})",
+                a.diagnosis.kind.name(),
+                a.diagnosis.confidence
+            ),
+            png: spectrum,
+        });
+        Ok(charts)
+    }
+}

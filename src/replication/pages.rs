@@ -1,0 +1,218 @@
+//! HTML pages: one self-contained page per case, and the index.
+
+use std::path::Path;
+
+use super::checks::case_family;
+use super::outcome::{CaseOutcome, CheckOutcome};
+use super::ReplicationError;
+use crate::case::{Case, CheckKind, Family, Metric};
+use crate::model::Variant;
+use crate::report::html::{index_page, write_html, Heading, Page, ResultRow, Status};
+use crate::report::{
+    sweep, write_png, Frame, LegendPosition, Marker, Stroke, SweepChart, SweepSeries,
+};
+
+fn report_err(e: crate::report::ReportError) -> ReplicationError {
+    ReplicationError::Report(e.to_string())
+}
+
+fn number(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.5}")
+    } else {
+        "—".into()
+    }
+}
+
+fn rows(case: &CaseOutcome, link: Option<&str>) -> Vec<ResultRow> {
+    case.checks
+        .iter()
+        .map(|c: &CheckOutcome| ResultRow {
+            case: format!(
+                "{}: {}{}",
+                case.id,
+                c.name,
+                if c.kind == CheckKind::Claim {
+                    " [claim]"
+                } else {
+                    ""
+                }
+            ),
+            link: link.map(String::from),
+            paper_figure: case.paper.clone(),
+            theory: number(c.expected),
+            paper_value: c.paper_value.map_or("—".into(), number),
+            ours: number(c.found),
+            error: if c.rel_error.is_finite() {
+                format!("{:.4} %", 100.0 * c.rel_error)
+            } else {
+                "—".into()
+            },
+            bound: if c.bound.is_finite() {
+                format!("{}", c.bound)
+            } else {
+                "—".into()
+            },
+            status: match (c.kind, c.passed) {
+                (_, true) => Status::Pass,
+                (CheckKind::Gated, false) => Status::Fail,
+                (CheckKind::Claim, false) => Status::Skipped,
+            },
+        })
+        .collect()
+}
+
+/// ACSF (upper) and peak acceleration (lower) against fault size, per variant.
+fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, ReplicationError> {
+    if case.sweep.fault_sizes_mm.len() < 2 {
+        return Ok(None);
+    }
+    let family = case_family(case).unwrap_or(Family::Outer);
+    let data: Vec<(Variant, Vec<f64>, Vec<f64>, Vec<f64>)> = [Variant::Paper, Variant::Consistent]
+        .into_iter()
+        .map(|v| {
+            let runs: Vec<_> = outcome.runs.iter().filter(|r| r.variant == v).collect();
+            let x = runs.iter().map(|r| r.fault_size_mm).collect();
+            let acsf = runs
+                .iter()
+                .map(|r| super::checks::metric_of(r, family, Metric::Acsf))
+                .collect();
+            let peak = runs.iter().map(|r| r.peak_accel_m_s2).collect();
+            (v, x, acsf, peak)
+        })
+        .filter(|(_, x, _, _): &(Variant, Vec<f64>, Vec<f64>, Vec<f64>)| !x.is_empty())
+        .collect();
+    let names: Vec<String> = data
+        .iter()
+        .map(|d| format!("{:?}", d.0).to_lowercase())
+        .collect();
+    let upper: Vec<SweepSeries> = data
+        .iter()
+        .zip(&names)
+        .enumerate()
+        .map(|(i, (d, n))| SweepSeries {
+            name: n,
+            x: &d.1,
+            y: &d.2,
+            marker: if i == 0 {
+                Marker::Circle
+            } else {
+                Marker::Square
+            },
+            stroke: Stroke::Solid,
+            colour: i + 1,
+        })
+        .collect();
+    let lower: Vec<SweepSeries> = data
+        .iter()
+        .zip(&names)
+        .enumerate()
+        .map(|(i, (d, n))| SweepSeries {
+            name: n,
+            x: &d.1,
+            y: &d.3,
+            marker: if i == 0 {
+                Marker::Circle
+            } else {
+                Marker::Square
+            },
+            stroke: Stroke::Dashed,
+            colour: i + 1,
+        })
+        .collect();
+    let png = sweep(
+        &SweepChart {
+            frame: Frame::new(
+                &format!(
+                    "{}: amplitude at the fault order against fault size",
+                    case.id
+                ),
+                "fault width L0, mm",
+                "ACSF (normalised)",
+            ),
+            lower_y_label: "peak |a|, m/s²".into(),
+            legend: LegendPosition::LowerRight,
+        },
+        &upper,
+        &lower,
+    )
+    .map_err(report_err)?;
+    Ok(Some(png))
+}
+
+/// Writes `out_dir/<case>/index.html` (+ PNGs) for every case and
+/// `out_dir/index.html`.
+pub fn write_pages(
+    cases: &[Case],
+    outcomes: &[CaseOutcome],
+    out_dir: &Path,
+) -> Result<(), ReplicationError> {
+    let mut index_rows = Vec::new();
+    for (case, o) in cases.iter().zip(outcomes) {
+        let dir = out_dir.join(&o.id);
+        let mut page = Page::new(&format!("{} — {}", o.id, o.title));
+        page.key_values(&[
+            ("replicates", o.paper.as_str()),
+            (
+                "status",
+                if o.passed {
+                    "all gated checks passed"
+                } else {
+                    "a gated check FAILED"
+                },
+            ),
+            ("runs", &o.runs.len().to_string()),
+            (
+                "wall time (summed over runs)",
+                &format!("{:.1} s", o.wall_s),
+            ),
+        ]);
+        if let Some(notes) = &o.notes {
+            page.paragraph(notes);
+        }
+        page.paragraph(
+            "Gated checks must hold for the run to pass; claims are statements of the paper (or of \
+             NOTES.md) reported as reproduced (pass) or not reproduced (skipped), never gating. \
+             Theory orders are Eqs. 22-24 from Table 1 with Eq. 24's sign corrected; \
+             'paper' is the value the paper prints.",
+        );
+        page.heading(Heading::Section, "Checks");
+        page.results(&rows(o, None)).map_err(report_err)?;
+        if let Some(png) = sweep_chart(case, o)? {
+            write_png(&dir.join("sweep.png"), &png).map_err(report_err)?;
+            page.image_png(
+                "ACSF and peak acceleration against fault size (Fig. 11)",
+                &png,
+            );
+        }
+        for (i, run) in o.runs.iter().enumerate() {
+            page.heading(
+                Heading::Subsection,
+                &format!("{:?}, L0 = {} mm", run.variant, run.fault_size_mm),
+            );
+            page.paragraph(&format!(
+                "band {:.0}-{:.0} Hz ({:?}); {:.1} revolutions analysed; verdict `{}`: {}",
+                run.analysis.band_hz.0,
+                run.analysis.band_hz.1,
+                run.analysis.method,
+                run.analysis.revolutions,
+                run.analysis.diagnosis.kind.name(),
+                run.analysis.diagnosis.reason
+            ));
+            for (j, chart) in run.charts.iter().enumerate() {
+                write_png(&dir.join(format!("run{i}-{j}.png")), &chart.png).map_err(report_err)?;
+                page.image_png(&chart.caption, &chart.png);
+            }
+        }
+        write_html(&dir.join("index.html"), &page.render()).map_err(report_err)?;
+        index_rows.extend(rows(o, Some(&format!("{}/index.html", o.id))));
+    }
+    let html = index_page(
+        "axlebox: replication of Liu, Wang, Zhang & Yang",
+        "Every paper experiment as a case; gated checks must hold, claims are reported.",
+        &index_rows,
+    )
+    .map_err(report_err)?;
+    write_html(&out_dir.join("index.html"), &html).map_err(report_err)?;
+    Ok(())
+}

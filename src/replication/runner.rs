@@ -1,0 +1,212 @@
+//! Running the simulations and analyses of a set of cases.
+
+use std::time::Instant;
+
+use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+
+use super::charts::RunCharts;
+use super::outcome::{RunOutcome, SpeedComparison};
+use super::speed::estimate_speed;
+use super::ReplicationError;
+use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
+use crate::model::Variant;
+use crate::signal::{analyze, AnalysisOptions, BandSelection};
+use crate::simulation::{channel_index, NoisePlan, PowerTally, Simulation, SimulationSpec};
+use crate::speed::{SpeedProfile, SpeedSpec};
+
+/// Whether to draw progress bars.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Progress {
+    /// Bars on stderr when it is a terminal.
+    Bars,
+    /// Nothing.
+    Hidden,
+}
+
+/// How to run.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Worker threads (each runs one simulation at a time).
+    pub jobs: usize,
+    /// Progress display.
+    pub progress: Progress,
+}
+
+/// One unit of work: a case's run.
+struct Task<'a> {
+    case: &'a Case,
+    variant: Variant,
+    fault_size_mm: f64,
+}
+
+/// Runs every run of every case, in parallel, and returns them grouped by
+/// case in input order.
+pub fn run_all(
+    cases: &[Case],
+    opts: &RunOptions,
+) -> Result<Vec<Vec<RunOutcome>>, ReplicationError> {
+    let tasks: Vec<Task> = cases
+        .iter()
+        .flat_map(|case| {
+            case.runs()
+                .into_iter()
+                .map(move |(variant, fault_size_mm)| Task {
+                    case,
+                    variant,
+                    fault_size_mm,
+                })
+        })
+        .collect();
+    let multi = match opts.progress {
+        Progress::Bars => MultiProgress::with_draw_target(ProgressDrawTarget::stderr()),
+        Progress::Hidden => MultiProgress::with_draw_target(ProgressDrawTarget::hidden()),
+    };
+    let overall = multi.add(ProgressBar::new(tasks.len() as u64));
+    overall.set_style(
+        ProgressStyle::with_template("{prefix:>24} {bar:30} {pos}/{len} runs, {elapsed}")
+            .expect("static template"),
+    );
+    overall.set_prefix("replicate");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs.max(1))
+        .build()
+        .map_err(|e| {
+            ReplicationError::Usage(format!("cannot start {} worker threads: {e}", opts.jobs))
+        })?;
+    let results: Vec<Result<RunOutcome, ReplicationError>> = pool.install(|| {
+        tasks
+            .par_iter()
+            .map(|task| {
+                let bar = multi.insert_before(&overall, ProgressBar::new(0));
+                bar.set_style(
+                    ProgressStyle::with_template("{prefix:>24} {bar:30} {percent:>3}%")
+                        .expect("static template"),
+                );
+                bar.set_prefix(format!(
+                    "{} {:?} {} mm",
+                    task.case.id, task.variant, task.fault_size_mm
+                ));
+                let out = run_one(task, &bar);
+                bar.finish_and_clear();
+                multi.remove(&bar);
+                overall.inc(1);
+                out
+            })
+            .collect()
+    });
+    overall.finish_and_clear();
+    let mut grouped: Vec<Vec<RunOutcome>> = cases.iter().map(|_| Vec::new()).collect();
+    for (task, result) in tasks.iter().zip(results) {
+        let index = cases
+            .iter()
+            .position(|c| std::ptr::eq(c, task.case))
+            .expect("task belongs to a case");
+        grouped[index].push(result?);
+    }
+    Ok(grouped)
+}
+
+fn channel_name(c: AnalysedChannel) -> &'static str {
+    match c {
+        AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
+        AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
+        AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
+        AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
+    }
+}
+
+/// Simulates `spec` and returns the analysed channel (noise added when the
+/// spec asks for it) and the simulation.
+fn simulate_channel(
+    spec: &SimulationSpec,
+    channel: AnalysedChannel,
+    bar: &ProgressBar,
+) -> Result<(Vec<f64>, Simulation), ReplicationError> {
+    let sim = Simulation::new(spec)?;
+    let ch = channel_index(channel_name(channel)).expect("known channel");
+    let mut x = Vec::with_capacity(sim.n_samples());
+    let mut tally = PowerTally::default();
+    sim.run(bar, |_, frame| {
+        x.push(frame[ch]);
+        tally.add(frame);
+        Ok(())
+    })?;
+    if let Some(noise) = &spec.noise {
+        let plan = NoisePlan::new(noise, spec.seed, &tally)?;
+        let fs = spec.fs_hz;
+        plan.add_to_channel(ch, &mut x, |i| sim.speed().speed_rpm(i as f64 / fs));
+    }
+    Ok((x, sim))
+}
+
+fn analysis_options(case: &Case) -> AnalysisOptions {
+    let mut opts = AnalysisOptions {
+        method: case.analysis.method,
+        ..AnalysisOptions::default()
+    };
+    if let Some([lo_hz, hi_hz]) = case.analysis.band_hz {
+        opts.band = BandSelection::Fixed { lo_hz, hi_hz };
+    }
+    opts
+}
+
+fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationError> {
+    let started = Instant::now();
+    let case = task.case;
+    let mut spec = case.simulation.clone();
+    spec.variant = task.variant;
+    spec.fault_size_mm = task.fault_size_mm;
+    let (x, sim) = simulate_channel(&spec, case.analysis.channel, bar)?;
+    let fs = spec.fs_hz;
+    let orders = sim.orders();
+    let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
+    let opts = analysis_options(case);
+
+    let (profile, speed): (SpeedProfile, Option<SpeedComparison>) = match case.analysis.speed {
+        SpeedSource::True => (sim.speed().clone(), None),
+        SpeedSource::Estimated => {
+            let est = estimate_speed(&x, fs, &orders, sim.speed(), case.analysis.fit_degree)?;
+            (est.profile, Some(est.comparison))
+        }
+    };
+    let analysis = analyze(&x, fs, &profile, &orders, &opts)?;
+    let label = format!("{:?}, L0 = {} mm", task.variant, task.fault_size_mm).to_lowercase();
+    let charts = RunCharts {
+        label: &label,
+        samples: &x,
+        fs_hz: fs,
+        channel: channel_name(case.analysis.channel),
+        truth: sim.speed(),
+        speed: speed.as_ref(),
+        analysis: &analysis,
+        orders: &orders,
+    }
+    .render()
+    .map_err(|e| ReplicationError::Report(e.to_string()))?;
+    drop(x);
+
+    let refit_analysis = match (case.analysis.refit, &speed) {
+        (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {
+            let mut refit = spec.clone();
+            refit.speed = SpeedSpec::Polynomial {
+                coefficients_rpm: cmp.fit_coefficients_rpm.clone(),
+            };
+            let (x2, sim2) = simulate_channel(&refit, case.analysis.channel, bar)?;
+            Some(analyze(&x2, fs, sim2.speed(), &orders, &opts)?)
+        }
+        _ => None,
+    };
+    Ok(RunOutcome {
+        variant: task.variant,
+        fault_size_mm: task.fault_size_mm,
+        wall_s: started.elapsed().as_secs_f64(),
+        peak_accel_m_s2: peak,
+        rms_accel_m_s2: rms,
+        analysis,
+        refit_analysis,
+        speed,
+        charts,
+    })
+}

@@ -1,0 +1,83 @@
+//! Tacholess speed for a case: estimate from the vibration, fit, score.
+
+use super::outcome::SpeedComparison;
+use super::ReplicationError;
+use crate::bearing::CharacteristicOrders;
+use crate::speed::SpeedProfile;
+use crate::tracker::{track, TrackerOptions};
+
+/// The scored span: rows where the true speed exceeds this fraction of its
+/// maximum (issue acceptance: "above 20 % of its maximum")…
+pub const SCORED_MIN_SPEED_FRACTION: f64 = 0.2;
+/// …with this fraction of the record cut at each end (issue acceptance:
+/// "first and last 5 % excluded"), where any tracker's frames are partial.
+pub const SCORED_EDGE_FRACTION: f64 = 0.05;
+
+/// An estimated speed and how it compares with the truth.
+pub struct EstimatedSpeed {
+    /// The estimate as a profile for the analysis.
+    pub profile: SpeedProfile,
+    /// Estimate, fit and truth side by side, with their scores.
+    pub comparison: SpeedComparison,
+}
+
+/// Relative RMS difference of `a` from `truth` over the scored span.
+pub fn scored_rel_rms(time_s: &[f64], a: &[f64], truth: &[f64], duration_s: f64) -> f64 {
+    let top = truth.iter().copied().fold(0.0f64, f64::max);
+    let (lo, hi) = (
+        SCORED_EDGE_FRACTION * duration_s,
+        (1.0 - SCORED_EDGE_FRACTION) * duration_s,
+    );
+    let (mut num, mut den) = (0.0, 0.0);
+    for ((&t, &x), &y) in time_s.iter().zip(a).zip(truth) {
+        if t >= lo && t <= hi && y > SCORED_MIN_SPEED_FRACTION * top {
+            num += (x - y).powi(2);
+            den += y * y;
+        }
+    }
+    if den > 0.0 {
+        (num / den).sqrt()
+    } else {
+        f64::NAN
+    }
+}
+
+/// Tracks the speed of `x`, fits a polynomial of `fit_degree` if asked, and
+/// scores both against `truth`.
+pub fn estimate_speed(
+    x: &[f64],
+    fs_hz: f64,
+    orders: &CharacteristicOrders,
+    truth: &SpeedProfile,
+    fit_degree: Option<usize>,
+) -> Result<EstimatedSpeed, ReplicationError> {
+    let opts = TrackerOptions {
+        fit_degree,
+        ..TrackerOptions::default()
+    };
+    let est = track(x, fs_hz, orders, &opts)?;
+    let duration_s = x.len() as f64 / fs_hz;
+    let true_rpm: Vec<f64> = est.time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
+    let estimate_rel_rms = scored_rel_rms(&est.time_s, &est.speed_rpm, &true_rpm, duration_s);
+    let (fitted_rpm, fit_coefficients_rpm, fit_formula, fit_rel_rms) = match &est.fit {
+        Some(fit) => {
+            let fitted: Vec<f64> = est.time_s.iter().map(|&t| fit.eval(t)).collect();
+            let score = scored_rel_rms(&est.time_s, &fitted, &true_rpm, duration_s);
+            (fitted, fit.coefficients_rpm.clone(), fit.formula(), score)
+        }
+        None => (Vec::new(), Vec::new(), String::new(), f64::NAN),
+    };
+    Ok(EstimatedSpeed {
+        profile: est.to_profile(),
+        comparison: SpeedComparison {
+            time_s: est.time_s.clone(),
+            estimated_rpm: est.speed_rpm.clone(),
+            true_rpm,
+            fitted_rpm,
+            fit_coefficients_rpm,
+            fit_formula,
+            estimate_rel_rms,
+            fit_rel_rms,
+        },
+    })
+}
