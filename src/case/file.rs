@@ -63,6 +63,11 @@ pub struct AnalysisSpec {
     /// The paper's re-simulation loop.
     #[serde(default = "default_refit")]
     pub refit: Refit,
+    /// Band RMS below which no fault verdict is given, m/s²: the level gate
+    /// of the verdict (`docs/analysis.md`). Peak positions alone cannot tell
+    /// a fault from health (NOTES.md, last section); level can.
+    #[serde(default)]
+    pub healthy_band_rms_m_s2: Option<f64>,
 }
 
 fn default_channel() -> AnalysedChannel {

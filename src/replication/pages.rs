@@ -62,6 +62,14 @@ fn rows(case: &CaseOutcome, link: Option<&str>) -> Vec<ResultRow> {
         .collect()
 }
 
+/// One variant's sweep: fault sizes, ACSF and peak acceleration.
+struct SweepData {
+    variant: Variant,
+    size_mm: Vec<f64>,
+    acsf: Vec<f64>,
+    peak_m_s2: Vec<f64>,
+}
+
 /// ACSF (upper) and peak acceleration (lower) against fault size, per variant.
 fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, ReplicationError> {
     if case.sweep.fault_sizes_mm.len() < 2 {
@@ -92,8 +100,8 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         .enumerate()
         .map(|(i, (d, n))| SweepSeries {
             name: n,
-            x: &d.1,
-            y: &d.2,
+            x: &d.size_mm,
+            y: &d.acsf,
             marker: if i == 0 {
                 Marker::Circle
             } else {
@@ -109,8 +117,8 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         .enumerate()
         .map(|(i, (d, n))| SweepSeries {
             name: n,
-            x: &d.1,
-            y: &d.3,
+            x: &d.size_mm,
+            y: &d.peak_m_s2,
             marker: if i == 0 {
                 Marker::Circle
             } else {

@@ -145,6 +145,7 @@ fn analysis_options(case: &Case) -> AnalysisOptions {
         method: case.analysis.method,
         ..AnalysisOptions::default()
     };
+    opts.diagnosis.min_band_rms = case.analysis.healthy_band_rms_m_s2;
     if let Some([lo_hz, hi_hz]) = case.analysis.band_hz {
         opts.band = BandSelection::Fixed { lo_hz, hi_hz };
     }
