@@ -16,6 +16,12 @@ pub enum Error {
     /// Writing an output through `io`'s atomic writers.
     #[error(transparent)]
     Output(#[from] crate::io::WriteError),
+    /// The order-ratio analysis.
+    #[error(transparent)]
+    Analysis(#[from] crate::signal::AnalysisError),
+    /// Drawing a report figure.
+    #[error(transparent)]
+    Plot(#[from] crate::signal::plot::PlotError),
     /// Writing an output file.
     #[error("{path}: cannot write: {source}")]
     Write {

@@ -2,6 +2,9 @@
 
 use super::{DiagnosisOptions, Explanation, FaultFinding, FaultKind};
 
+/// Shaft-order sidebands of a winning line that explain other lines.
+const SIDEBANDS: i32 = 3;
+
 /// Properties of the band signal that are not in the spectrum.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Evidence {
@@ -30,8 +33,10 @@ pub struct Diagnosis {
 ///
 /// Lines claimed by two families: once the strongest family is known, the
 /// other families' harmonics that sit within `min_search_bins` bins of one
-/// of its significant lines are marked as explained by it and their
-/// evidence recounted (so `findings` is updated in place).
+/// of its significant lines, or of their shaft-order sidebands (± 1..=3
+/// orders: an inner-race fault turning through the load zone is modulated
+/// at shaft speed), are marked as explained by it and their evidence
+/// recounted (so `findings` is updated in place).
 pub fn diagnose(
     findings: &mut [FaultFinding],
     band: Evidence,
@@ -60,7 +65,7 @@ pub fn diagnose(
             .harmonics
             .iter()
             .filter(|h| h.significant && h.explained_by.is_none())
-            .map(|h| h.found_order)
+            .flat_map(|h| (-SIDEBANDS..=SIDEBANDS).map(move |n| h.found_order + n as f64))
             .collect();
         let tol = opts.min_search_bins * resolution_orders;
         for (i, f) in findings.iter_mut().enumerate() {

@@ -1,0 +1,159 @@
+//! `axlebox analyze`: order-ratio spectrum of a recording and a verdict.
+
+use std::path::Path;
+use std::process::ExitCode;
+
+use axlebox::bearing::resolve_bearing;
+use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions};
+use axlebox::signal::{
+    analyze, plot, Analysis, AnalysisError, AnalysisOptions, BandSelection, OrderMethod,
+};
+use axlebox::speed::{SpeedProfile, SpeedSpec};
+use serde_json::json;
+
+use crate::cli::{AnalyzeArgs, MethodArg};
+
+fn parse_band(text: &str) -> Result<BandSelection, AnalysisError> {
+    let bad = |rule: &str| AnalysisError::Option {
+        field: "band_hz",
+        rule: format!("`{text}`: {rule}"),
+    };
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [lo, hi] = parts.as_slice() else {
+        return Err(bad("expected LO,HI in Hz"));
+    };
+    let num = |s: &str| {
+        s.parse::<f64>()
+            .map_err(|_| bad(&format!("`{s}` is not a number")))
+    };
+    Ok(BandSelection::Fixed {
+        lo_hz: num(lo)?,
+        hi_hz: num(hi)?,
+    })
+}
+
+/// The speed profile and the name of its source.
+fn speed(
+    args: &AnalyzeArgs,
+    duration_s: f64,
+) -> Result<(SpeedProfile, &'static str), axlebox::Error> {
+    if let Some(rpm) = args.speed_rpm {
+        let p = SpeedSpec::Constant { speed_rpm: rpm }.build(duration_s)?;
+        return Ok((p, "constant"));
+    }
+    if let Some(poly) = &args.speed_poly {
+        let p = SpeedSpec::parse(&format!("poly:{poly}"))?.build(duration_s)?;
+        return Ok((p, "polynomial"));
+    }
+    if let Some(csv) = &args.speed_csv {
+        let p = SpeedSpec::Table { path: csv.clone() }.build(duration_s)?;
+        return Ok((p, "csv"));
+    }
+    Err(AnalysisError::Speed {
+        rule: "no speed given: pass --speed-rpm, --speed-poly or --speed-csv (tacholess \
+               estimation is not available yet)"
+            .into(),
+    }
+    .into())
+}
+
+fn summary(a: &Analysis, source: &str) -> String {
+    let mut s = format!(
+        "speed ({source}) {:.1}–{:.1} rpm, {:.1} revolutions analysed; band {:.0}–{:.0} Hz; {}\n",
+        a.speed_range_rpm.0,
+        a.speed_range_rpm.1,
+        a.revolutions,
+        a.band_hz.0,
+        a.band_hz.1,
+        match a.method {
+            OrderMethod::ComputedOrderTracking => "computed order tracking",
+            OrderMethod::AngleTime => "angle–time (Eqs. 20–21)",
+        }
+    );
+    for f in &a.faults {
+        let h = &f.harmonics[0];
+        s.push_str(&format!(
+            "  {:<6} theory {:>8.4}  1x found {:>8.4} ({:+.3} %)  {:>5.1} dB\n",
+            f.kind.name(),
+            f.theory_order,
+            h.found_order,
+            100.0 * h.rel_error,
+            h.snr_db
+        ));
+    }
+    s.push_str(&format!(
+        "diagnosis: {} (confidence {:.2}): {}",
+        a.diagnosis.kind.name(),
+        a.diagnosis.confidence,
+        a.diagnosis.reason
+    ));
+    s
+}
+
+pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
+    let bearing = resolve_bearing(&args.bearing)?;
+    let rec = read_recording(
+        &args.input,
+        &ReadOptions {
+            channel: args.channel.as_deref().map(ChannelSelector::parse),
+            var: args.var.clone(),
+            fs_hz: args.fs_hz,
+        },
+    )?;
+    let duration_s = rec.samples.len() as f64 / rec.fs_hz;
+    let (profile, source) = speed(args, duration_s)?;
+    let mut opts = AnalysisOptions {
+        method: match args.method {
+            MethodArg::Cot => OrderMethod::ComputedOrderTracking,
+            MethodArg::AngleTime => OrderMethod::AngleTime,
+        },
+        ..AnalysisOptions::default()
+    };
+    if let Some(band) = &args.band_hz {
+        opts.band = parse_band(band)?;
+    }
+    opts.diagnosis.min_band_rms = args.min_band_rms;
+    let orders = bearing.geometry.orders();
+    let a = analyze(&rec.samples, rec.fs_hz, &profile, &orders, &opts)?;
+    println!("{}", summary(&a, source));
+    if let Some(path) = &args.json {
+        let doc = json!({
+            "input": {
+                "path": rec.path.display().to_string(),
+                "channel": rec.channel,
+                "fs_hz": rec.fs_hz,
+                "samples": rec.samples.len(),
+                "unit": rec.unit,
+            },
+            "bearing": bearing.name,
+            "speed": {
+                "source": source,
+                "min_rpm": a.speed_range_rpm.0,
+                "max_rpm": a.speed_range_rpm.1,
+                "revolutions": a.revolutions,
+                "min_kept_rpm": a.min_kept_speed_rpm,
+                "analysed_span_s": [a.analysed_span_s.0, a.analysed_span_s.1],
+            },
+            "band_hz": [a.band_hz.0, a.band_hz.1],
+            "band_source": a.band_source,
+            "method": a.method,
+            "resolution_orders": a.spectrum.resolution_orders,
+            "max_order": a.max_order,
+            "evidence": a.evidence,
+            "faults": a.faults,
+            "diagnosis": a.diagnosis,
+        });
+        write_json(path, &doc)?;
+    }
+    if let Some(dir) = &args.report {
+        let png = dir.join(format!(
+            "{}_order_spectrum.png",
+            Path::new(&args.input)
+                .file_stem()
+                .map_or("recording".into(), |s| s.to_string_lossy())
+        ));
+        plot::order_spectrum_png(&png, &a, &orders)?;
+        println!("wrote {}", png.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}

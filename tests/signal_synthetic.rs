@@ -1,0 +1,152 @@
+//! Synthetic truth: fault impacts locked to the shaft angle at a known order
+//! (1 % random slip), ringing a resonance, amplitude following speed, under
+//! a run-up, a run-down and a sinusoidal speed, noise at 0 dB SNR. With the
+//! true speed the analysis must find the main line within 0.1 % and name
+//! the right family; healthy signals must give `none`.
+
+use axlebox::bearing::{CharacteristicOrders, Preset};
+use axlebox::diagnosis::FaultKind;
+use axlebox::signal::{analyze, Analysis, AnalysisOptions, OrderMethod};
+use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile};
+use axlebox::synth::{synthesize, ImpulseTrain, Modulation, NoiseLevel, ShaftHarmonic, SynthSpec};
+
+/// The acceptance bound on the main line's order error.
+const ORDER_REL_TOL: f64 = 1e-3;
+
+const FS_HZ: f64 = 25_600.0;
+const DURATION_S: f64 = 10.0;
+/// The paper's axle-box bearing (Table 1): BPFO 7.0803, BPFI 9.9197, BSF 2.8659.
+fn orders() -> CharacteristicOrders {
+    Preset::CrhAxlebox.geometry().orders()
+}
+
+fn run_up() -> SpeedProfile {
+    // 600 → 1800 rpm in 10 s.
+    SpeedProfile::Polynomial(Polynomial::new(vec![120.0, 600.0], DURATION_S).unwrap())
+}
+
+fn run_down() -> SpeedProfile {
+    // 1800 → 600 rpm in 10 s.
+    SpeedProfile::Polynomial(Polynomial::new(vec![-120.0, 1800.0], DURATION_S).unwrap())
+}
+
+fn sinusoidal() -> SpeedProfile {
+    // 1200 ± 500 rpm at 0.25 Hz.
+    SpeedProfile::Sinusoid(Sinusoid::new(1200.0, 500.0, 0.25, 0.0).unwrap())
+}
+
+fn train(order: f64, modulation: Option<Modulation>) -> ImpulseTrain {
+    ImpulseTrain {
+        order,
+        slip_fraction: 0.01,
+        resonance_hz: 6_000.0,
+        damping_ratio: 0.05,
+        amplitude: 1.0,
+        speed_exponent: 2.0,
+        reference_rpm: 1200.0,
+        modulation,
+    }
+}
+
+fn shaft_harmonics() -> Vec<ShaftHarmonic> {
+    [(1.0, 0.6), (2.0, 0.3), (3.0, 0.15)]
+        .map(|(order, amplitude)| ShaftHarmonic {
+            order,
+            amplitude,
+            phase_rad: 0.0,
+        })
+        .to_vec()
+}
+
+fn record(impulses: Vec<ImpulseTrain>, speed: &SpeedProfile, seed: u64) -> Vec<f64> {
+    let spec = SynthSpec {
+        fs_hz: FS_HZ,
+        duration_s: DURATION_S,
+        impulses,
+        shaft_harmonics: shaft_harmonics(),
+        noise: NoiseLevel::SnrDb { snr_db: 0.0 },
+        seed,
+    };
+    synthesize(&spec, speed).unwrap().samples
+}
+
+fn analysed(samples: &[f64], speed: &SpeedProfile, method: OrderMethod) -> Analysis {
+    let opts = AnalysisOptions {
+        method,
+        ..AnalysisOptions::default()
+    };
+    analyze(samples, FS_HZ, speed, &orders(), &opts).unwrap()
+}
+
+/// Checks verdict and main-line accuracy; returns the relative error.
+fn check(a: &Analysis, kind: FaultKind, k: usize, true_order: f64) -> f64 {
+    assert_eq!(a.diagnosis.kind, kind, "{}", a.diagnosis.reason);
+    let f = a.faults.iter().find(|f| f.kind == kind).unwrap();
+    let h = f.harmonics.iter().find(|h| h.k == k).unwrap();
+    let err = (h.found_order - true_order) / true_order;
+    assert!(
+        err.abs() < ORDER_REL_TOL,
+        "{kind:?} {k}x at {} vs {true_order}: {:.4} %",
+        h.found_order,
+        100.0 * err
+    );
+    assert!(h.significant);
+    err
+}
+
+#[test]
+fn outer_fault_under_run_up_run_down_and_sinusoidal_speed() {
+    let bpfo = orders().bpfo;
+    for (seed, speed) in [(11u64, run_up()), (12, run_down()), (13, sinusoidal())] {
+        let x = record(vec![train(bpfo, None)], &speed, seed);
+        let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
+        let err = check(&a, FaultKind::Outer, 1, bpfo);
+        println!("outer, seed {seed}: 1x error {:+.4} %", 100.0 * err);
+    }
+}
+
+#[test]
+fn inner_fault_modulated_by_the_shaft() {
+    let bpfi = orders().bpfi;
+    let speed = run_up();
+    let m = Modulation {
+        order: 1.0,
+        depth: 0.5,
+    };
+    let x = record(vec![train(bpfi, Some(m))], &speed, 21);
+    let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
+    let err = check(&a, FaultKind::Inner, 1, bpfi);
+    println!("inner: 1x error {:+.4} %", 100.0 * err);
+}
+
+#[test]
+fn roller_fault_at_twice_the_spin_order() {
+    // A roller defect striking both races: impacts at 2×BSF, the roller
+    // family's k = 2.
+    let bsf2 = 2.0 * orders().bsf;
+    let speed = sinusoidal();
+    let x = record(vec![train(bsf2, None)], &speed, 31);
+    let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
+    let err = check(&a, FaultKind::Roller, 2, bsf2);
+    println!("roller: 2xBSF error {:+.4} %", 100.0 * err);
+}
+
+#[test]
+fn angle_time_method_finds_the_same_fault() {
+    let bpfo = orders().bpfo;
+    let speed = run_up();
+    let x = record(vec![train(bpfo, None)], &speed, 41);
+    let a = analysed(&x, &speed, OrderMethod::AngleTime);
+    assert_eq!(a.method, OrderMethod::AngleTime);
+    let err = check(&a, FaultKind::Outer, 1, bpfo);
+    println!("outer, angle-time: 1x error {:+.4} %", 100.0 * err);
+}
+
+#[test]
+fn healthy_signal_gives_none() {
+    for (seed, speed) in [(51u64, run_up()), (52, run_down()), (53, sinusoidal())] {
+        let x = record(Vec::new(), &speed, seed);
+        let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
+        assert_eq!(a.diagnosis.kind, FaultKind::None, "{}", a.diagnosis.reason);
+    }
+}
