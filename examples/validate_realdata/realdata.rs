@@ -2,6 +2,9 @@
 //! runs the analysis on every vibration file of `shared/realdata` with its
 //! manifest rpm and bearing orders.
 
+// Each includer (the example, the test) uses a different part of it.
+#![allow(dead_code)]
+
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 

@@ -1,0 +1,174 @@
+//! `axlebox analyze` as a black box: a synthetic WAV written here, the JSON
+//! shape of the issue, and one-line errors for bad input.
+
+use assert_cmd::Command;
+use axlebox::bearing::Preset;
+use axlebox::speed::SpeedProfile;
+use axlebox::synth::{synthesize, ImpulseTrain, NoiseLevel, SynthSpec};
+use predicates::prelude::*;
+
+const FS_HZ: u32 = 25_600;
+const RPM: f64 = 1_500.0;
+
+/// An outer-race fault of the CWRU bearing at constant speed, 0 dB SNR.
+fn write_wav(dir: &std::path::Path) -> std::path::PathBuf {
+    let bpfo = Preset::Skf6205.geometry().orders().bpfo;
+    let spec = SynthSpec {
+        fs_hz: FS_HZ as f64,
+        duration_s: 4.0,
+        impulses: vec![ImpulseTrain {
+            order: bpfo,
+            slip_fraction: 0.01,
+            resonance_hz: 5_000.0,
+            damping_ratio: 0.05,
+            amplitude: 1.0,
+            speed_exponent: 0.0,
+            reference_rpm: RPM,
+            modulation: None,
+        }],
+        shaft_harmonics: Vec::new(),
+        noise: NoiseLevel::SnrDb { snr_db: 0.0 },
+        seed: 5,
+    };
+    let rec = synthesize(&spec, &SpeedProfile::Constant { speed_rpm: RPM }).unwrap();
+    let path = dir.join("outer.wav");
+    let mut w = hound::WavWriter::create(
+        &path,
+        hound::WavSpec {
+            channels: 1,
+            sample_rate: FS_HZ,
+            bits_per_sample: 32,
+            sample_format: hound::SampleFormat::Float,
+        },
+    )
+    .unwrap();
+    for v in rec.samples {
+        w.write_sample(v as f32).unwrap();
+    }
+    w.finalize().unwrap();
+    path
+}
+
+#[test]
+fn json_has_the_documented_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = write_wav(dir.path());
+    let out = dir.path().join("out.json");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["analyze", wav.to_str().unwrap(), "--bearing", "skf-6205"])
+        .args(["--speed-rpm", "1500", "--json", out.to_str().unwrap()])
+        .args(["--report", dir.path().join("report").to_str().unwrap()])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("diagnosis: outer"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["input"]["channel"], "0");
+    assert_eq!(v["input"]["fs_hz"], 25_600.0);
+    assert_eq!(v["input"]["samples"], 4 * 25_600);
+    assert!(v["input"]["path"].as_str().unwrap().ends_with("outer.wav"));
+    assert_eq!(v["speed"]["source"], "constant");
+    assert_eq!(v["speed"]["min_rpm"], 1500.0);
+    assert_eq!(v["speed"]["max_rpm"], 1500.0);
+    assert!((v["speed"]["revolutions"].as_f64().unwrap() - 100.0).abs() < 0.1);
+    let band = v["band_hz"].as_array().unwrap();
+    assert_eq!(band.len(), 2);
+    assert!(band[0].as_f64().unwrap() < 5_000.0 && 5_000.0 < band[1].as_f64().unwrap());
+    let faults = v["faults"].as_array().unwrap();
+    let kinds: Vec<&str> = faults.iter().map(|f| f["kind"].as_str().unwrap()).collect();
+    assert_eq!(kinds, ["outer", "inner", "roller"]);
+    for f in faults {
+        assert!(f["theory_order"].is_f64());
+        let h = f["harmonics"].as_array().unwrap();
+        assert_eq!(
+            h.iter()
+                .map(|h| h["k"].as_u64().unwrap())
+                .collect::<Vec<_>>(),
+            [1, 2, 3]
+        );
+        for field in [
+            "expected_order",
+            "found_order",
+            "rel_error",
+            "amplitude",
+            "snr_db",
+        ] {
+            assert!(h[0][field].is_f64(), "{field}");
+        }
+    }
+    assert_eq!(v["diagnosis"]["kind"], "outer");
+    let c = v["diagnosis"]["confidence"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&c));
+    let png = dir.path().join("report/outer_order_spectrum.png");
+    assert!(std::fs::read(png).unwrap().starts_with(b"\x89PNG"));
+}
+
+#[test]
+fn bad_input_fails_with_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = write_wav(dir.path());
+    let cases: Vec<Vec<String>> = vec![
+        vec![
+            "analyze".into(),
+            dir.path().join("missing.wav").display().to_string(),
+            "--bearing".into(),
+            "skf-6205".into(),
+            "--speed-rpm".into(),
+            "1500".into(),
+        ],
+        vec![
+            "analyze".into(),
+            wav.display().to_string(),
+            "--bearing".into(),
+            "nope".into(),
+            "--speed-rpm".into(),
+            "1500".into(),
+        ],
+        vec![
+            "analyze".into(),
+            wav.display().to_string(),
+            "--bearing".into(),
+            "skf-6205".into(),
+            "--speed-rpm".into(),
+            "1500".into(),
+            "--band-hz".into(),
+            "4000,2000".into(),
+        ],
+        vec![
+            "analyze".into(),
+            wav.display().to_string(),
+            "--bearing".into(),
+            "skf-6205".into(),
+            "--speed-rpm".into(),
+            "1500".into(),
+            "--band-hz".into(),
+            "abc".into(),
+        ],
+        vec![
+            "analyze".into(),
+            wav.display().to_string(),
+            "--bearing".into(),
+            "skf-6205".into(),
+            "--speed-rpm".into(),
+            "-5".into(),
+        ],
+        vec![
+            "analyze".into(),
+            wav.display().to_string(),
+            "--bearing".into(),
+            "skf-6205".into(),
+        ],
+    ];
+    for args in cases {
+        let out = Command::cargo_bin("axlebox")
+            .unwrap()
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{args:?} succeeded");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("axlebox: "), "{err}");
+    }
+}
