@@ -10,31 +10,54 @@ pub enum Error {
     /// Speed profile.
     #[error(transparent)]
     Speed(#[from] crate::speed::SpeedError),
+    /// Model parameters, fault or equilibrium.
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
+    /// Building or running a simulation.
+    #[error(transparent)]
+    Simulation(#[from] crate::simulation::SimulationError),
+    /// A case file.
+    #[error(transparent)]
+    Case(#[from] crate::case::CaseError),
     /// Reading a recording.
     #[error(transparent)]
     Recording(#[from] crate::io::RecordingError),
-    /// Writing an output through `io`'s atomic writers.
+    /// Estimating or fitting a speed curve.
     #[error(transparent)]
-    Output(#[from] crate::io::WriteError),
-    /// The order-ratio analysis.
+    Tracker(#[from] crate::tracker::TrackerError),
+    /// Writing an output file.
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
+    /// Drawing a chart or building a report page.
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
+    /// The order analysis.
     #[error(transparent)]
     Analysis(#[from] crate::signal::AnalysisError),
-    /// Drawing a report figure.
+    /// Drawing an analysis figure.
     #[error(transparent)]
     Plot(#[from] crate::signal::plot::PlotError),
-    /// Writing an output file.
-    #[error("{path}: cannot write: {source}")]
-    Write {
-        path: std::path::PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    /// A replication run.
+    #[error(transparent)]
+    Replication(#[from] crate::replication::ReplicationError),
+    /// Arguments that contradict each other.
+    #[error("{0}")]
+    Usage(String),
 }
 
 impl Error {
-    /// Process exit status for this error: 2 for bad input (the only kind so
-    /// far); runtime failures such as a diverging integration will map to 1.
+    /// Process exit status: 1 when a valid request failed while running (the
+    /// integration diverged, an output could not be written), 2 for bad input.
     pub fn exit_code(&self) -> u8 {
-        2
+        use crate::report::ReportError as R;
+        use crate::simulation::SimulationError as S;
+        match self {
+            Error::Simulation(S::Solver(_) | S::Write(_)) | Error::Write(_) => 1,
+            // Data a chart cannot draw came from the input; anything else
+            // (font, drawing, encoding, writing) failed while running.
+            Error::Report(R::InvalidInput { .. }) => 2,
+            Error::Report(_) => 1,
+            _ => 2,
+        }
     }
 }

@@ -3,7 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use super::{CaseError, Check};
-use crate::simulation::{SimulationSpec, VariantName};
+use crate::model::Variant;
+use crate::signal::OrderMethod;
+use crate::simulation::SimulationSpec;
 
 /// Where the analysis takes the shaft speed from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -13,16 +15,6 @@ pub enum SpeedSource {
     True,
     /// Estimated from the vibration alone (tacholess tracker).
     Estimated,
-}
-
-/// Order-spectrum method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SpectrumMethod {
-    /// Envelope resampled on a uniform shaft-angle grid, then FFT.
-    ComputedOrderTracking,
-    /// Angle–time (order–frequency) map integrated over the band, Eqs. 20–21.
-    AngleTime,
 }
 
 /// A simulated channel to analyse.
@@ -61,7 +53,7 @@ pub struct AnalysisSpec {
     pub speed: SpeedSource,
     /// Spectrum method (default computed order tracking).
     #[serde(default = "default_method")]
-    pub method: SpectrumMethod,
+    pub method: OrderMethod,
     /// Fixed demodulation band, Hz (default: chosen by the kurtogram).
     #[serde(default)]
     pub band_hz: Option<[f64; 2]>,
@@ -76,8 +68,8 @@ pub struct AnalysisSpec {
 fn default_channel() -> AnalysedChannel {
     AnalysedChannel::RightOuterY
 }
-fn default_method() -> SpectrumMethod {
-    SpectrumMethod::ComputedOrderTracking
+fn default_method() -> OrderMethod {
+    OrderMethod::ComputedOrderTracking
 }
 fn default_refit() -> Refit {
     Refit::None
@@ -89,7 +81,7 @@ fn default_refit() -> Refit {
 pub struct SweepSpec {
     /// Model variants to run (default: the `[simulation]` variant).
     #[serde(default)]
-    pub variants: Vec<VariantName>,
+    pub variants: Vec<Variant>,
     /// Fault widths L0, mm (default: the `[simulation]` size).
     #[serde(default)]
     pub fault_sizes_mm: Vec<f64>,
@@ -125,7 +117,7 @@ pub struct Case {
 
 impl Case {
     /// The (variant, fault size in mm) of every run, in a fixed order.
-    pub fn runs(&self) -> Vec<(VariantName, f64)> {
+    pub fn runs(&self) -> Vec<(Variant, f64)> {
         let variants = if self.sweep.variants.is_empty() {
             vec![self.simulation.variant]
         } else {
@@ -189,7 +181,8 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
             }
             Check::SpeedEstimate { variant, bound, .. }
             | Check::SpeedFit { variant, bound, .. } => (*variant, Some(*bound)),
-            Check::BeatsControl { variant, .. }
+            Check::Diagnosis { variant, .. }
+            | Check::BeatsControl { variant, .. }
             | Check::AboveOther { variant, .. }
             | Check::GrowsWithSize { variant, .. } => (*variant, None),
         };
@@ -206,4 +199,64 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
         }
     }
     Ok(case)
+}
+
+/// The case files shipped in `cases/`, sorted by id.
+pub fn list_cases(dir: &Path) -> Result<Vec<PathBuf>, CaseError> {
+    let entries = std::fs::read_dir(dir).map_err(|source| CaseError::Read {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut paths: Vec<PathBuf> = entries
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    Ok(paths)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cases_dir() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("cases")
+    }
+
+    #[test]
+    fn every_shipped_case_loads() {
+        let paths = list_cases(&cases_dir()).unwrap();
+        assert!(paths.len() >= 8, "{paths:?}");
+        for p in paths {
+            let case = load_case(&p).unwrap_or_else(|e| panic!("{e}"));
+            assert!(!case.runs().is_empty());
+            for check in &case.checks {
+                if let Some(dep) = check.depends_on() {
+                    assert!(cases_dir().join(format!("{dep}.toml")).exists(), "{dep}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
+        let bad = src.replace("duration_s = 7.5", "duration_s = 7.5\ndurashun_s = 1");
+        let path = dir.path().join("eq25-outer.toml");
+        std::fs::write(&path, bad).unwrap();
+        let msg = load_case(&path).unwrap_err().to_string();
+        assert!(msg.contains("durashun_s") && msg.contains("line"), "{msg}");
+    }
+
+    #[test]
+    fn id_must_match_the_file_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
+        let path = dir.path().join("renamed.toml");
+        std::fs::write(&path, src).unwrap();
+        let msg = load_case(&path).unwrap_err().to_string();
+        assert!(msg.contains("`id`"), "{msg}");
+    }
 }

@@ -3,12 +3,13 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use axlebox::bearing::resolve_bearing;
-use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions};
+use axlebox::bearing::{resolve_bearing, CharacteristicOrders};
+use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions, Recording};
 use axlebox::signal::{
     analyze, plot, Analysis, AnalysisError, AnalysisOptions, BandSelection, OrderMethod,
 };
 use axlebox::speed::{SpeedProfile, SpeedSpec};
+use axlebox::tracker::{track, TrackerOptions};
 use serde_json::json;
 
 use crate::cli::{AnalyzeArgs, MethodArg};
@@ -32,11 +33,14 @@ fn parse_band(text: &str) -> Result<BandSelection, AnalysisError> {
     })
 }
 
-/// The speed profile and the name of its source.
+/// The speed profile and the name of its source; without a speed option,
+/// the tacholess estimate from the vibration itself.
 fn speed(
     args: &AnalyzeArgs,
-    duration_s: f64,
+    rec: &Recording,
+    orders: &CharacteristicOrders,
 ) -> Result<(SpeedProfile, &'static str), axlebox::Error> {
+    let duration_s = rec.samples.len() as f64 / rec.fs_hz;
     if let Some(rpm) = args.speed_rpm {
         let p = SpeedSpec::Constant { speed_rpm: rpm }.build(duration_s)?;
         return Ok((p, "constant"));
@@ -49,12 +53,8 @@ fn speed(
         let p = SpeedSpec::Table { path: csv.clone() }.build(duration_s)?;
         return Ok((p, "csv"));
     }
-    Err(AnalysisError::Speed {
-        rule: "no speed given: pass --speed-rpm, --speed-poly or --speed-csv (tacholess \
-               estimation is not available yet)"
-            .into(),
-    }
-    .into())
+    let estimate = track(&rec.samples, rec.fs_hz, orders, &TrackerOptions::default())?;
+    Ok((estimate.to_profile(), "estimated"))
 }
 
 fn summary(a: &Analysis, source: &str) -> String {
@@ -100,8 +100,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
             fs_hz: args.fs_hz,
         },
     )?;
-    let duration_s = rec.samples.len() as f64 / rec.fs_hz;
-    let (profile, source) = speed(args, duration_s)?;
+    let orders = bearing.geometry.orders();
+    let (profile, source) = speed(args, &rec, &orders)?;
     let mut opts = AnalysisOptions {
         method: match args.method {
             MethodArg::Cot => OrderMethod::ComputedOrderTracking,
@@ -113,7 +113,6 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
         opts.band = parse_band(band)?;
     }
     opts.diagnosis.min_band_rms = args.min_band_rms;
-    let orders = bearing.geometry.orders();
     let a = analyze(&rec.samples, rec.fs_hz, &profile, &orders, &opts)?;
     println!("{}", summary(&a, source));
     if let Some(path) = &args.json {

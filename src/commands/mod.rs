@@ -2,6 +2,9 @@
 
 mod analyze;
 mod orders;
+mod replicate;
+mod simulate;
+mod speed;
 
 use std::process::ExitCode;
 
@@ -12,5 +15,8 @@ pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
     match cli.command {
         Command::Orders(args) => orders::run(&args),
         Command::Analyze(args) => analyze::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
+        Command::Replicate(args) => replicate::run(&args),
+        Command::Speed(args) => speed::run(&args),
     }
 }
