@@ -1,5 +1,6 @@
 //! One module per subcommand; `run` dispatches.
 
+mod analyze;
 mod orders;
 mod replicate;
 mod simulate;
@@ -13,6 +14,7 @@ use crate::cli::{Cli, Command};
 pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
     match cli.command {
         Command::Orders(args) => orders::run(&args),
+        Command::Analyze(args) => analyze::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Replicate(args) => replicate::run(&args),
         Command::Speed(args) => speed::run(&args),
