@@ -7,7 +7,7 @@ use axlebox::bearing::Preset;
 use axlebox::speed::SpeedProfile;
 use axlebox::tracker::{track, RowFlag, TrackerOptions};
 use rand_chacha::rand_core::{RngCore, SeedableRng};
-use tracker_common::{Recipe, FS_HZ};
+use tracker_common::{z_quantiles, Recipe, FS_HZ};
 
 /// At most this fraction of a pure-noise record may come out confident:
 /// the confidence threshold sits above the ridge z-scores noise reaches.
@@ -34,8 +34,9 @@ fn pure_noise_gives_a_warning_and_low_confidence() {
         let t = track(&x, FS_HZ, &orders, &TrackerOptions::default()).unwrap();
         let mean_conf = t.confidence.iter().sum::<f64>() / t.confidence.len() as f64;
         println!(
-            "noise seed {seed}: confident {:.1} %, mean confidence {mean_conf:.3}, warnings {:?}",
+            "noise seed {seed}: confident {:.1} %, mean confidence {mean_conf:.3}, {}, warnings {:?}",
             100.0 * t.confident_fraction(),
+            z_quantiles(&t.diagnostics.ridge_z),
             t.warnings
         );
         assert!(t.confident_fraction() <= NOISE_MAX_CONFIDENT);
@@ -54,8 +55,9 @@ fn speed_above_the_range_is_flagged() {
     let t = track(&r.samples(), FS_HZ, &o, &opts).unwrap();
     let above = t.flags.iter().filter(|f| **f == RowFlag::AboveRange).count();
     println!(
-        "above range: confident {:.1} %, above-range rows {above}, warnings {:?}",
+        "above range: confident {:.1} %, above-range rows {above}, {}, warnings {:?}",
         100.0 * t.confident_fraction(),
+        z_quantiles(&t.diagnostics.ridge_z),
         t.warnings
     );
     assert!(t.confident_fraction() <= OUT_OF_RANGE_MAX_CONFIDENT);
@@ -72,8 +74,9 @@ fn speed_below_the_range_is_flagged() {
     };
     let t = track(&r.samples(), FS_HZ, &o, &opts).unwrap();
     println!(
-        "below range: confident {:.1} %, warnings {:?}",
+        "below range: confident {:.1} %, {}, warnings {:?}",
         100.0 * t.confident_fraction(),
+        z_quantiles(&t.diagnostics.ridge_z),
         t.warnings
     );
     assert!(t.confident_fraction() <= OUT_OF_RANGE_MAX_CONFIDENT);

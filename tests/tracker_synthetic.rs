@@ -8,11 +8,13 @@ mod tracker_common;
 use axlebox::bearing::Preset;
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile, Tabulated};
 use axlebox::tracker::{track, TrackerOptions};
-use tracker_common::{rel_rms_error, Recipe, FS_HZ};
+use tracker_common::{fault_order_with, z_quantiles, rel_rms_error, Recipe, FS_HZ};
 
 /// The contract's bound on the relative RMS speed error (speed above 20 %
 /// of its maximum, first and last 5 % excluded).
 const MAX_REL_RMS: f64 = 0.01;
+/// The contract's bound on the 1× fault order found with the estimated speed.
+const MAX_ORDER_ERROR: f64 = 0.005;
 
 fn ramp(from_rpm: f64, to_rpm: f64, duration_s: f64) -> SpeedProfile {
     SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration_s], vec![from_rpm, to_rpm]).unwrap())
@@ -24,14 +26,30 @@ fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> f64 {
     let t = track(&x, FS_HZ, &orders, opts).expect("track");
     let err = rel_rms_error(&t.time_s, &t.speed_rpm, &recipe.profile, recipe.duration_s);
     println!(
-        "{name}: relative RMS speed error {:.4} %, confident {:.1} %, family {:?}, band {:?}, warnings {:?}",
+        "{name}: relative RMS speed error {:.4} %, confident {:.1} %, {}, family {:?}, band {:?}, warnings {:?}",
         100.0 * err,
         100.0 * t.confident_fraction(),
+        z_quantiles(&t.diagnostics.ridge_z),
         t.diagnostics.dominant_family,
         t.diagnostics.envelope_band,
         t.warnings
     );
     assert!(err <= MAX_REL_RMS, "{name}: {:.3} % > 1 %", 100.0 * err);
+    let band = t.diagnostics.envelope_band;
+    let found = fault_order_with(
+        &x,
+        FS_HZ,
+        &t.to_profile(),
+        (band.lo_hz, band.hi_hz),
+        recipe.fault_order,
+    );
+    let order_err = (found - recipe.fault_order) / recipe.fault_order;
+    println!(
+        "{name}: 1x fault order with the estimated speed {found:.4} (true {:.4}, {:+.4} %)",
+        recipe.fault_order,
+        100.0 * order_err
+    );
+    assert!(order_err.abs() <= MAX_ORDER_ERROR, "{name}: order off by {:.3} %", 100.0 * order_err);
     err
 }
 

@@ -4,9 +4,10 @@ use axlebox::speed::{SpeedProfile, Tabulated};
 use axlebox::tracker::tacho_speed;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
-/// Edge timing error from noise σ = 0.05 on edges a few samples long is
-/// ~0.2 sample (4 µs at 51.2 kHz) against intervals ≥ 2.5 ms: well under
-/// this relative bound on each interval's mean speed.
+/// Edge timing error from 0.05 V noise on a 5 V edge of slope ~0.8 V per
+/// sample is σ ≈ 0.06 sample per edge; intervals are ≥ 256 samples (3000
+/// rpm, 4 pulses/rev at 51.2 kHz), so an interval's relative error has
+/// σ ≈ 3.5e-4 and the worst of ~500 intervals stays below ~4σ.
 const REL_TOL: f64 = 2e-3;
 
 #[test]
@@ -19,18 +20,21 @@ fn noisy_pulse_train_gives_the_speed() {
     );
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
     let n = (duration * fs) as usize;
-    // 5 V pulses, 30 % duty, first-order edges (time constant 2 samples),
-    // 0.25 V Gaussian noise and a 1 V offset.
-    let mut y = 0.0;
-    let alpha = 1.0 - (-0.5f64).exp();
+    // 5 V pulses, 30 % duty, on a 1 V offset, with 0.05 V Gaussian noise.
+    // Edges are smooth steps (logistic, ~1.5 samples wide) centred on the
+    // exact pulse angle, so the true edge times are not quantised to samples.
+    let logistic = |v: f64| 1.0 / (1.0 + (-v).exp());
     let x: Vec<f64> = (0..n)
         .map(|i| {
-            let rev = profile.revolutions(i as f64 / fs) * ppr;
-            let target = if rev.fract() < 0.3 { 5.0 } else { 0.0 };
-            y += alpha * (target - y);
+            let t = i as f64 / fs;
+            let p = profile.revolutions(t) * ppr;
+            let u = p.fract();
+            let rising = if u < 0.65 { u } else { u - 1.0 };
+            let width = 1.5 * profile.speed_rpm(t) / 60.0 * ppr / fs;
+            let level = 5.0 * logistic(rising / width) * logistic((0.3 - rising) / width);
             let u1 = (rng.next_u64() as f64 + 1.0) / (u64::MAX as f64 + 2.0);
             let u2 = rng.next_u64() as f64 / u64::MAX as f64;
-            1.0 + y + 0.25 * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+            1.0 + level + 0.05 * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
         })
         .collect();
     let tacho = tacho_speed(&x, fs, ppr).unwrap();

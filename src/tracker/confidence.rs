@@ -3,23 +3,23 @@
 //! Each frame's likelihood is turned into a robust z-score across all
 //! candidate speeds (median and MAD), so "how far the ridge stands above the
 //! other candidates" means the same in every frame whatever the signal level.
-//! Under pure noise the ridge still picks the best of a few thousand
-//! correlated candidates, which lands near z ≈ [`Z_NOISE`]; a tracked comb
-//! of several lines stands at z ≈ 10–40.
+//! Measured (`tracker_noise.rs`, `tracker_synthetic.rs`, 0 dB SNR): on pure
+//! Gaussian noise the ridge's z has median 2.6 and 90th percentile 3.3–3.7;
+//! on tracked fault records median 6–9 and 10th percentile 4.2–6.
+//!
+//! Whether the shaft has left `[min_rpm, max_rpm]` is decided by a second
+//! ridge over the guarded grid: where that unconstrained ridge leaves the
+//! range with confident evidence at least as strong as the in-range ridge's,
+//! the in-range ridge is following a sub- or super-harmonic and is flagged.
 
 use super::RowFlag;
 
-/// Ridge z-score that pure noise reaches: measured on Gaussian-noise records
-/// (the ridge's median z there is 3–4.5; see `tracker_noise.rs`). Confidence
-/// is zero at and below it.
-pub(crate) const Z_NOISE: f64 = 5.0;
-/// Ridge z-score at which confidence reaches one: two or more comb lines
-/// clearly above the floor.
-pub(crate) const Z_SURE: f64 = 9.0;
-/// How much stronger (in z) evidence outside [min_rpm, max_rpm] must be than
-/// the ridge's before the frame is flagged out of range: a margin against the
-/// guard band's own noise maxima.
-pub(crate) const OUT_OF_RANGE_MARGIN_Z: f64 = 2.0;
+/// Ridge z-score of pure noise's upper tail (its 90th percentile is ≤ 3.7):
+/// confidence is zero at and below it.
+pub(crate) const Z_NOISE: f64 = 4.0;
+/// Ridge z-score at which confidence reaches one: a comb of several lines
+/// clearly above the floor (tracked records' median is 6–9).
+pub(crate) const Z_SURE: f64 = 6.0;
 /// MAD → standard deviation for Gaussian data.
 const MAD_TO_SIGMA: f64 = 1.4826;
 
@@ -47,31 +47,28 @@ pub(crate) fn confidence_of(z: f64) -> f64 {
     ((z - Z_NOISE) / (Z_SURE - Z_NOISE)).clamp(0.0, 1.0)
 }
 
-/// Range verdict of one frame, from the ridge and the whole extended grid.
+/// Range verdict of one frame, from the in-range ridge and the ridge over
+/// the whole guarded grid.
 pub(crate) struct RangeCheck {
     /// Index of the first and last in-range grid point.
     pub core: (usize, usize),
 }
 
 impl RangeCheck {
-    /// Flag for a frame whose z-scores over the extended grid are `row` and
-    /// whose ridge sits at grid index `ridge` with confidence `conf`.
-    pub(crate) fn flag(&self, row: &[f32], ridge: usize, conf: f64) -> RowFlag {
+    /// Flag for a frame whose z-scores over the guarded grid are `row`, whose
+    /// in-range ridge sits at grid index `ridge` with confidence `conf`, and
+    /// whose unconstrained ridge sits at `free`.
+    pub(crate) fn flag(&self, row: &[f32], ridge: usize, free: usize, conf: f64) -> RowFlag {
         let (lo, hi) = self.core;
-        let z_ridge = row[ridge] as f64;
-        let best_below = row[..lo].iter().copied().fold(f32::NEG_INFINITY, f32::max) as f64;
-        let best_above = row[hi + 1..]
-            .iter()
-            .copied()
-            .fold(f32::NEG_INFINITY, f32::max) as f64;
-        let strong = |z: f64| z > z_ridge + OUT_OF_RANGE_MARGIN_Z && z > Z_SURE;
-        if strong(best_below) && best_below >= best_above {
+        let outside_wins = row[free] >= row[ridge]
+            && confidence_of(row[free] as f64) >= super::CONFIDENT;
+        if free < lo && outside_wins {
             RowFlag::BelowRange
-        } else if strong(best_above) {
+        } else if free > hi && outside_wins {
             RowFlag::AboveRange
         } else if conf < super::CONFIDENT {
-            // A ridge hugging the bottom of the range with no evidence means
-            // the shaft is slower than the range or at rest.
+            // A ridge hugging an end of the range with no evidence means the
+            // shaft is beyond it (or at rest).
             if ridge <= lo + 1 {
                 RowFlag::BelowRange
             } else if ridge + 1 >= hi {
@@ -100,15 +97,18 @@ mod tests {
     }
 
     #[test]
-    fn stronger_evidence_above_the_range_is_flagged() {
+    fn stronger_evidence_outside_the_range_is_flagged() {
         let check = RangeCheck { core: (10, 19) };
         let mut row = vec![0.0f32; 30];
         row[15] = 6.0;
         row[25] = 20.0;
-        assert_eq!(check.flag(&row, 15, 0.9), RowFlag::AboveRange);
-        row[25] = 0.0;
-        assert_eq!(check.flag(&row, 15, 0.9), RowFlag::Confident);
-        assert_eq!(check.flag(&row, 10, 0.1), RowFlag::BelowRange);
-        assert_eq!(check.flag(&row, 15, 0.1), RowFlag::LowConfidence);
+        row[3] = 8.0;
+        assert_eq!(check.flag(&row, 15, 25, 1.0), RowFlag::AboveRange);
+        assert_eq!(check.flag(&row, 15, 3, 1.0), RowFlag::BelowRange);
+        // Weak evidence outside the range (noise) does not count.
+        row[25] = 4.5;
+        assert_eq!(check.flag(&row, 15, 25, 0.2), RowFlag::LowConfidence);
+        assert_eq!(check.flag(&row, 15, 15, 1.0), RowFlag::Confident);
+        assert_eq!(check.flag(&row, 10, 10, 0.1), RowFlag::BelowRange);
     }
 }

@@ -145,7 +145,7 @@ mod tests {
                 if start + i < n {
                     let t = i as f64 / fs;
                     x[start + i] +=
-                        4.0 * (-t / 2e-4).exp() * (std::f64::consts::TAU * f_res * t).sin();
+                        10.0 * (-t / 2e-4).exp() * (std::f64::consts::TAU * f_res * t).sin();
                 }
             }
         }

@@ -125,6 +125,10 @@ pub struct TrackDiagnostics {
     pub dominant_family: Family,
     /// Orders whose phase refined the ridge (empty without refinement).
     pub refinement_orders: Vec<f64>,
+    /// Robust z-score of the comb likelihood at the ridge, per frame (frame
+    /// i at i · hop_s): the evidence behind each confidence value.
+    #[serde(skip)]
+    pub ridge_z: Vec<f64>,
 }
 
 /// An estimated speed curve.

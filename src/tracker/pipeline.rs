@@ -149,26 +149,26 @@ pub fn track(
     let j1 = grid.index_of(opts.max_rpm);
     let core = &grid.speed_rpm[j0..=j1];
     let max_step_rpm = opts.max_accel_rpm_per_s * opts.hop_s;
-    let path = viterbi(
-        &lik,
-        n_grid,
-        j0,
-        core,
-        Transition {
-            max_step_rpm,
-            penalty_per_rpm: PENALTY_AT_MAX_STEP / max_step_rpm,
-        },
-    );
+    let rule = Transition {
+        max_step_rpm,
+        penalty_per_rpm: PENALTY_AT_MAX_STEP / max_step_rpm,
+    };
+    let path = viterbi(&lik, n_grid, j0, core, rule);
+    // The same ridge, free to leave the range: where it does with stronger
+    // evidence, the in-range ridge follows a sub- or super-harmonic.
+    let free_path = viterbi(&lik, n_grid, 0, &grid.speed_rpm, rule);
     let range = RangeCheck { core: (j0, j1) };
     let mut frame_rpm = Vec::with_capacity(n_frames);
     let mut frame_conf = Vec::with_capacity(n_frames);
     let mut frame_flag = Vec::with_capacity(n_frames);
+    let mut ridge_z = Vec::with_capacity(n_frames);
     for (f, &p) in path.iter().enumerate() {
         let j = j0 + p;
         let row = &lik[f * n_grid..(f + 1) * n_grid];
+        ridge_z.push(row[j] as f64);
         frame_rpm.push(sub_bin_speed(&grid, row, j, (j0, j1)));
         let conf = confidence_of(row[j] as f64);
-        let flag = range.flag(row, j, conf);
+        let flag = range.flag(row, j, free_path[f], conf);
         frame_conf.push(if flag == RowFlag::Confident {
             conf
         } else {
@@ -224,6 +224,7 @@ pub fn track(
             envelope_band: band,
             dominant_family: dominant,
             refinement_orders,
+            ridge_z,
         },
     };
     track.warnings = warnings(&track, opts);
