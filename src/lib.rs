@@ -2,10 +2,12 @@
 
 pub mod bearing;
 pub mod case;
+pub mod diagnosis;
 mod error;
 pub mod io;
 pub mod model;
 pub mod reference;
+pub mod replication;
 pub mod report;
 pub mod signal;
 pub mod simulation;

@@ -103,8 +103,7 @@ impl BearingModel {
     /// The static equilibrium with its convergence record.
     pub fn solve_equilibrium(&self, t0_s: f64) -> Result<Equilibrium, ModelError> {
         let tolerance_n = EQUILIBRIUM_RELATIVE_FORCE_TOL * self.force_scale_n();
-        let residual =
-            |q: &Positions| Positions::from(self.static_residual_n(t0_s, &q.clone().into()));
+        let residual = |q: &Positions| Positions::from(self.static_residual_n(t0_s, &(*q).into()));
         let mut q = Positions::zeros();
         let mut r = residual(&q);
         let mut lambda = 0.0;
