@@ -8,7 +8,7 @@ mod tracker_common;
 use axlebox::bearing::Preset;
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile, Tabulated};
 use axlebox::tracker::{track, TrackerOptions};
-use tracker_common::{fault_order_with, z_quantiles, rel_rms_error, Recipe, FS_HZ};
+use tracker_common::{fault_order_with, rel_rms_error, z_quantiles, Recipe, FS_HZ};
 
 /// The contract's bound on the relative RMS speed error (speed above 20 %
 /// of its maximum, first and last 5 % excluded).
@@ -49,7 +49,11 @@ fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> f64 {
         recipe.fault_order,
         100.0 * order_err
     );
-    assert!(order_err.abs() <= MAX_ORDER_ERROR, "{name}: order off by {:.3} %", 100.0 * order_err);
+    assert!(
+        order_err.abs() <= MAX_ORDER_ERROR,
+        "{name}: order off by {:.3} %",
+        100.0 * order_err
+    );
     err
 }
 

@@ -76,23 +76,29 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         return Ok(None);
     }
     let family = case_family(case).unwrap_or(Family::Outer);
-    let data: Vec<(Variant, Vec<f64>, Vec<f64>, Vec<f64>)> = [Variant::Paper, Variant::Consistent]
+    let data: Vec<SweepData> = [Variant::Paper, Variant::Consistent]
         .into_iter()
-        .map(|v| {
-            let runs: Vec<_> = outcome.runs.iter().filter(|r| r.variant == v).collect();
-            let x = runs.iter().map(|r| r.fault_size_mm).collect();
-            let acsf = runs
+        .map(|variant| {
+            let runs: Vec<_> = outcome
+                .runs
                 .iter()
-                .map(|r| super::checks::metric_of(r, family, Metric::Acsf))
+                .filter(|r| r.variant == variant)
                 .collect();
-            let peak = runs.iter().map(|r| r.peak_accel_m_s2).collect();
-            (v, x, acsf, peak)
+            SweepData {
+                variant,
+                size_mm: runs.iter().map(|r| r.fault_size_mm).collect(),
+                acsf: runs
+                    .iter()
+                    .map(|r| super::checks::metric_of(r, family, Metric::Acsf))
+                    .collect(),
+                peak_m_s2: runs.iter().map(|r| r.peak_accel_m_s2).collect(),
+            }
         })
-        .filter(|(_, x, _, _): &(Variant, Vec<f64>, Vec<f64>, Vec<f64>)| !x.is_empty())
+        .filter(|d| !d.size_mm.is_empty())
         .collect();
     let names: Vec<String> = data
         .iter()
-        .map(|d| format!("{:?}", d.0).to_lowercase())
+        .map(|d| format!("{:?}", d.variant).to_lowercase())
         .collect();
     let upper: Vec<SweepSeries> = data
         .iter()

@@ -60,8 +60,8 @@ impl RangeCheck {
     /// whose unconstrained ridge sits at `free`.
     pub(crate) fn flag(&self, row: &[f32], ridge: usize, free: usize, conf: f64) -> RowFlag {
         let (lo, hi) = self.core;
-        let outside_wins = row[free] >= row[ridge]
-            && confidence_of(row[free] as f64) >= super::CONFIDENT;
+        let outside_wins =
+            row[free] >= row[ridge] && confidence_of(row[free] as f64) >= super::CONFIDENT;
         if free < lo && outside_wins {
             RowFlag::BelowRange
         } else if free > hi && outside_wins {

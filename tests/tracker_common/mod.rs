@@ -151,7 +151,9 @@ pub fn fault_order_with(
     drop(full);
     // Angular resampling at 64 samples per revolution.
     let spr = 64.0;
-    let rev: Vec<f64> = (0..n).map(|i| profile.revolutions(i as f64 / fs_hz)).collect();
+    let rev: Vec<f64> = (0..n)
+        .map(|i| profile.revolutions(i as f64 / fs_hz))
+        .collect();
     let m_len = (rev[n - 1] * spr).floor() as usize;
     let mut y = Vec::with_capacity(m_len);
     let mut i = 0usize;
@@ -161,7 +163,11 @@ pub fn fault_order_with(
             i += 1;
         }
         let span = rev[i + 1] - rev[i];
-        let u = if span > 0.0 { ((target - rev[i]) / span).clamp(0.0, 1.0) } else { 0.0 };
+        let u = if span > 0.0 {
+            ((target - rev[i]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         y.push(env[i] + u * (env[i + 1] - env[i]));
     }
     let mean = y.iter().sum::<f64>() / y.len() as f64;
@@ -178,7 +184,9 @@ pub fn fault_order_with(
     let d_order = spr / (4 * len) as f64;
     let lo = ((0.9 * expected_order) / d_order) as usize;
     let hi = ((1.1 * expected_order) / d_order) as usize;
-    let k = (lo..=hi).max_by(|&a, &b| ys[a].norm().total_cmp(&ys[b].norm())).unwrap();
+    let k = (lo..=hi)
+        .max_by(|&a, &b| ys[a].norm().total_cmp(&ys[b].norm()))
+        .unwrap();
     let (a, b, c) = (ys[k - 1].norm(), ys[k].norm(), ys[k + 1].norm());
     let delta = 0.5 * (a - c) / (a - 2.0 * b + c);
     (k as f64 + delta) * d_order
@@ -189,5 +197,10 @@ pub fn z_quantiles(z: &[f64]) -> String {
     let mut v = z.to_vec();
     v.sort_by(f64::total_cmp);
     let q = |p: f64| v[((v.len() - 1) as f64 * p) as usize];
-    format!("z p10 {:.1} / p50 {:.1} / p90 {:.1}", q(0.1), q(0.5), q(0.9))
+    format!(
+        "z p10 {:.1} / p50 {:.1} / p90 {:.1}",
+        q(0.1),
+        q(0.5),
+        q(0.9)
+    )
 }
