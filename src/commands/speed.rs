@@ -92,11 +92,14 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// (label, profile, points) of the reference speed, if any was given.
+/// (label, profile, (time_s, speed_rpm) points) of a reference speed.
+type ReferenceCurve = (String, SpeedProfile, Vec<(f64, f64)>);
+
+/// The reference speed, if any was given.
 fn reference_curve(
     args: &SpeedArgs,
     read: &ReadOptions,
-) -> Result<Option<(String, SpeedProfile, Vec<(f64, f64)>)>, axlebox::Error> {
+) -> Result<Option<ReferenceCurve>, axlebox::Error> {
     if let Some(channel) = &args.tacho_channel {
         let tacho_read = ReadOptions {
             channel: Some(ChannelSelector::parse(channel)),

@@ -1,0 +1,174 @@
+//! Black-box tests of `axlebox replicate` and `axlebox simulate` on short
+//! cases (the full paper cases run in `replicate all`, not here).
+
+use std::path::Path;
+
+use assert_cmd::Command;
+
+fn axlebox() -> Command {
+    Command::cargo_bin("axlebox").unwrap()
+}
+
+/// A short Sec. 3.3-style case: constant 1800 rpm (30 rev/s) for 1 s is 30
+/// revolutions, enough to resolve BPFO's first three harmonics.
+const SHORT_CASE: &str = r#"
+id = "short-outer"
+title = "Short outer-fault run"
+paper = "test"
+
+[simulation]
+bearing = "crh-axlebox"
+fault = "outer"
+fault_size_mm = 1.0
+speed = { profile = "constant", speed_rpm = 1800.0 }
+duration_s = 1.0
+fs_hz = 128000.0
+seed = 3
+
+[analysis]
+speed = "true"
+
+[[checks]]
+check = "order"
+kind = "gated"
+variant = "paper"
+family = "outer"
+k = 1
+bound = 0.001
+"#;
+
+fn write_case(dir: &Path, name: &str, text: &str) {
+    std::fs::write(dir.join(format!("{name}.toml")), text).unwrap();
+}
+
+#[test]
+fn replicate_writes_the_summary_shape_and_passes() {
+    let cases = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
+    write_case(cases.path(), "short-outer", SHORT_CASE);
+    axlebox()
+        .args(["replicate", "short-outer", "--quiet", "--cases-dir"])
+        .arg(cases.path())
+        .arg("--out")
+        .arg(out.path())
+        .assert()
+        .success();
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["passed"], true);
+    let case = &summary["cases"][0];
+    assert_eq!(case["id"], "short-outer");
+    assert!(case["wall_s"].as_f64().unwrap() > 0.0);
+    let check = &case["checks"][0];
+    for key in ["name", "expected", "found", "rel_error", "bound", "passed"] {
+        assert!(check.get(key).is_some(), "missing {key}: {check}");
+    }
+    assert!(check["rel_error"].as_f64().unwrap() <= 0.001);
+    for file in [
+        "index.html",
+        "short-outer/index.html",
+        "short-outer/result.json",
+    ] {
+        assert!(out.path().join(file).exists(), "{file}");
+    }
+}
+
+#[test]
+fn a_failed_gated_check_exits_1() {
+    let cases = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
+    // Ask for the inner-race line in an outer-fault record: it is not there.
+    let text = SHORT_CASE.replace("family = \"outer\"", "family = \"inner\"");
+    write_case(cases.path(), "short-outer", &text);
+    axlebox()
+        .args(["replicate", "short-outer", "--quiet", "--cases-dir"])
+        .arg(cases.path())
+        .arg("--out")
+        .arg(out.path())
+        .assert()
+        .code(1);
+}
+
+#[test]
+fn bad_case_file_exits_2_naming_file_line_and_key() {
+    let cases = tempfile::tempdir().unwrap();
+    let text = SHORT_CASE.replace("duration_s = 1.0", "duration_s = 1.0\nduraton_s = 2.0");
+    write_case(cases.path(), "short-outer", &text);
+    let assert = axlebox()
+        .args(["replicate", "short-outer", "--quiet", "--cases-dir"])
+        .arg(cases.path())
+        .assert()
+        .code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("short-outer.toml") && err.contains("line") && err.contains("duraton_s"),
+        "{err}"
+    );
+    axlebox()
+        .args(["replicate", "no-such-case", "--cases-dir"])
+        .arg(cases.path())
+        .assert()
+        .code(2);
+}
+
+#[test]
+fn simulate_is_deterministic_and_leaves_nothing_on_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str| {
+        let path = dir.path().join(name);
+        axlebox()
+            .args([
+                "simulate",
+                "--quiet",
+                "--speed",
+                "const:1200",
+                "--duration-s",
+                "0.05",
+            ])
+            .args(["--fs-hz", "64000", "--snr-db", "10", "--seed", "9", "--out"])
+            .arg(&path)
+            .assert()
+            .success();
+        std::fs::read(&path).unwrap()
+    };
+    assert_eq!(run("a.wav"), run("b.wav"), "same case and seed, same bytes");
+    let sidecar: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("a.json")).unwrap()).unwrap();
+    assert_eq!(sidecar["channels"].as_array().unwrap().len(), 8);
+    assert!((sidecar["truth"]["expected_fault_order"].as_f64().unwrap() - 7.0803).abs() < 1e-4);
+
+    // fs below twice the resonator (15 kHz): refused before anything is written.
+    let bad = dir.path().join("bad.wav");
+    let assert = axlebox()
+        .args([
+            "simulate",
+            "--quiet",
+            "--fs-hz",
+            "20000",
+            "--duration-s",
+            "0.1",
+            "--out",
+        ])
+        .arg(&bad)
+        .assert()
+        .code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(err.contains("fs_hz"), "{err}");
+    assert!(!bad.exists());
+    for args in [["--duration-s", "0"], ["--fault-size-mm", "30"]] {
+        axlebox()
+            .args(["simulate", "--quiet", "--out"])
+            .arg(&bad)
+            .args(args)
+            .assert()
+            .code(2);
+        assert!(!bad.exists());
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 4, "{leftovers:?}");
+}
