@@ -150,3 +150,49 @@ fn healthy_signal_gives_none() {
         assert_eq!(a.diagnosis.kind, FaultKind::None, "{}", a.diagnosis.reason);
     }
 }
+
+/// NOTES.md, last section: after the local z-score a healthy bearing also
+/// shows a BPFO line (rollers passing the load zone modulate the vibration
+/// smoothly). Position and significance alone then say "outer"; the level
+/// gate, given a healthy limit, says "none", while a real fault far above
+/// that limit keeps its verdict.
+#[test]
+fn load_zone_modulation_is_told_from_a_fault_by_level() {
+    let o = orders();
+    let speed = run_up();
+    let quiet = SynthSpec {
+        fs_hz: FS_HZ,
+        duration_s: DURATION_S,
+        impulses: Vec::new(),
+        shaft_harmonics: Vec::new(),
+        noise: NoiseLevel::Rms { rms: 1e-3 },
+        seed: 61,
+    };
+    let noise = synthesize(&quiet, &speed).unwrap().samples;
+    let healthy: Vec<f64> = noise
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let theta = speed.state(i as f64 / FS_HZ).angle_rad;
+            v * (1.0 + 0.8 * (o.bpfo * theta).cos())
+        })
+        .collect();
+    let faulty = record(vec![train(o.bpfo, None)], &speed, 62);
+
+    let plain = analysed(&healthy, &speed, OrderMethod::ComputedOrderTracking);
+    assert_eq!(plain.diagnosis.kind, FaultKind::Outer, "the caveat itself");
+
+    // Healthy limit: ten times the healthy band level, far below the fault's.
+    let limit = 10.0 * plain.evidence.band_rms;
+    let gated = AnalysisOptions {
+        diagnosis: axlebox::diagnosis::DiagnosisOptions {
+            min_band_rms: Some(limit),
+            ..Default::default()
+        },
+        ..AnalysisOptions::default()
+    };
+    let h = analyze(&healthy, FS_HZ, &speed, &o, &gated).unwrap();
+    assert_eq!(h.diagnosis.kind, FaultKind::None, "{}", h.diagnosis.reason);
+    let f = analyze(&faulty, FS_HZ, &speed, &o, &gated).unwrap();
+    assert_eq!(f.diagnosis.kind, FaultKind::Outer, "{}", f.diagnosis.reason);
+}

@@ -25,6 +25,7 @@ fn main() -> std::process::ExitCode {
         }
     };
     let mut table = String::new();
+    let mut notes = String::new();
     let (mut required, mut passed) = (0, 0);
     for case in &cases {
         let o = realdata::run(&dir, case);
@@ -53,6 +54,62 @@ fn main() -> std::process::ExitCode {
         if o.required() {
             required += 1;
             passed += usize::from(o.passes());
+            if o.found() == Some(case.expected) && !o.passes() {
+                // Right family, main line off by more than 1 %: show whether
+                // all harmonics are off by the same fraction (speed or slip)
+                // or not (a wrong line).
+                if let Ok(a) = &o.analysis {
+                    if let Some(f) = a.faults.iter().find(|f| f.kind == case.expected) {
+                        let errs: Vec<String> = f
+                            .harmonics
+                            .iter()
+                            .map(|h| format!("{}× {:+.3} %", h.k, 100.0 * h.rel_error))
+                            .collect();
+                        let rel: Vec<f64> = f.harmonics.iter().map(|h| h.rel_error).collect();
+                        let spread = rel.iter().copied().fold(f64::MIN, f64::max)
+                            - rel.iter().copied().fold(f64::MAX, f64::min);
+                        // 0.1 %: ten times the synthetic location error.
+                        let why = if spread < 1e-3 {
+                            format!(
+                                "all harmonics are off by the same fraction, so the shaft ran \
+                                 off its nominal {:.0} rpm (or the rollers slipped that much), \
+                                 not a wrong line",
+                                case.rpm
+                            )
+                        } else {
+                            "the harmonics disagree: the line found may not be the fault's".into()
+                        };
+                        let estimated = match realdata::run_estimated(&dir, case) {
+                            Ok(e) => {
+                                let h = e
+                                    .faults
+                                    .iter()
+                                    .find(|f| f.kind == case.expected)
+                                    .map(|f| &f.harmonics[0]);
+                                format!(
+                                    " With the speed estimated from the vibration instead \
+                                     ({:.1}–{:.1} rpm) the verdict is {} and the 1× error \
+                                     {}.",
+                                    e.speed_range_rpm.0,
+                                    e.speed_range_rpm.1,
+                                    e.diagnosis.kind.name(),
+                                    h.map_or("–".into(), |h| format!(
+                                        "{:+.3} %",
+                                        100.0 * h.rel_error
+                                    ))
+                                )
+                            }
+                            Err(err) => format!(" Speed estimation failed: {err}."),
+                        };
+                        let _ = writeln!(
+                            notes,
+                            "- {name}: right verdict, but its lines sit at {} of theory: \
+                             {why}.{estimated}",
+                            errs.join(", "),
+                        );
+                    }
+                }
+            }
         }
         let req = if o.required() { "required" } else { "reported" };
         let _ = writeln!(
@@ -88,6 +145,10 @@ fn main() -> std::process::ExitCode {
          |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     doc.push_str(&table);
+    if !notes.is_empty() {
+        doc.push_str("\n## Required files outside the 1 % bound\n\n");
+        doc.push_str(&notes);
+    }
     let target = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/validation.md");
     let result = AtomicFile::create(&target).and_then(|mut f| {
         f.write_all(doc.as_bytes())

@@ -202,3 +202,25 @@ pub fn run(dir: &Path, case: &Case) -> Outcome {
         analysis,
     }
 }
+
+/// Analyses one case with the speed estimated from the vibration (the
+/// tracker) instead of the manifest rpm.
+pub fn run_estimated(dir: &Path, case: &Case) -> Result<Analysis, String> {
+    let rec = read_recording(&dir.join(&case.converted), &ReadOptions::default())
+        .map_err(|e| e.to_string())?;
+    let est = axlebox::tracker::track(
+        &rec.samples,
+        rec.fs_hz,
+        &case.orders,
+        &axlebox::tracker::TrackerOptions::default(),
+    )
+    .map_err(|e| e.to_string())?;
+    analyze(
+        &rec.samples,
+        rec.fs_hz,
+        &est.to_profile(),
+        &case.orders,
+        &AnalysisOptions::default(),
+    )
+    .map_err(|e| e.to_string())
+}
