@@ -167,3 +167,100 @@ pub fn diagnose(
         ),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::diagnosis::find_harmonics;
+    use crate::signal::{OrderMethod, OrderSpectrum};
+
+    const RES: f64 = 0.005;
+
+    /// A Rayleigh-like floor (deterministic) with lines of `amp` at `orders`.
+    fn spectrum(lines: &[(f64, f64)]) -> OrderSpectrum {
+        let n = (40.0 / RES) as usize;
+        let mut state = 12345u64;
+        let mut amplitude: Vec<f64> = (0..n)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let u = ((state >> 11) as f64 / (1u64 << 53) as f64).max(1e-12);
+                0.01 * (-2.0 * u.ln()).sqrt()
+            })
+            .collect();
+        for &(o, a) in lines {
+            amplitude[(o / RES).round() as usize] = a;
+        }
+        OrderSpectrum {
+            order: (0..n).map(|k| k as f64 * RES).collect(),
+            amplitude,
+            resolution_orders: RES,
+            method: OrderMethod::ComputedOrderTracking,
+        }
+    }
+
+    fn verdict(s: &OrderSpectrum) -> (Diagnosis, Vec<FaultFinding>) {
+        let opts = DiagnosisOptions::default();
+        let mut f: Vec<FaultFinding> = [
+            (FaultKind::Outer, 3.5848),
+            (FaultKind::Inner, 5.4152),
+            (FaultKind::Roller, 2.3568),
+        ]
+        .into_iter()
+        .map(|(k, o)| find_harmonics(s, k, o, &opts))
+        .collect();
+        let band = Evidence {
+            impulsiveness: 5.0,
+            band_rms: 1.0,
+        };
+        (diagnose(&mut f, band, RES, &opts), f)
+    }
+
+    #[test]
+    fn a_family_with_strong_harmonics_wins_and_explains_shared_lines() {
+        // Inner 1×, 2×, 3×; its 2× (10.83) also lies in outer's 3× window.
+        let s = spectrum(&[(5.415, 1.0), (10.83, 0.6), (16.245, 0.4)]);
+        let (d, f) = verdict(&s);
+        assert_eq!(d.kind, FaultKind::Inner, "{}", d.reason);
+        assert!(d.confidence > 0.99);
+        let outer3 = &f[0].harmonics[2];
+        assert_eq!(outer3.explained_by, Some(Explanation::Inner));
+    }
+
+    #[test]
+    fn noise_alone_and_lone_high_harmonics_give_none() {
+        let (d, _) = verdict(&spectrum(&[]));
+        assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+        // Only outer's 3× present: higher harmonics alone do not qualify.
+        let (d, _) = verdict(&spectrum(&[(10.754, 1.0)]));
+        assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+    }
+
+    #[test]
+    fn shaft_harmonics_are_not_fault_lines() {
+        // 7.0 is a whole order inside the roller's 3×BSF window (7.07 ± 2 %)
+        // and 2.0 … 4.0 are shaft lines too.
+        let s = spectrum(&[(2.0, 1.0), (3.0, 1.0), (4.0, 1.0), (7.0, 1.0)]);
+        let (d, f) = verdict(&s);
+        assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+        assert_eq!(f[2].harmonics[2].explained_by, Some(Explanation::Shaft));
+    }
+
+    #[test]
+    fn the_level_gate_names_no_fault_below_the_healthy_limit() {
+        let s = spectrum(&[(3.585, 1.0), (7.17, 0.6), (10.754, 0.4)]);
+        let opts = DiagnosisOptions {
+            min_band_rms: Some(2.0),
+            ..DiagnosisOptions::default()
+        };
+        let mut f: Vec<FaultFinding> = vec![find_harmonics(&s, FaultKind::Outer, 3.5848, &opts)];
+        let band = Evidence {
+            impulsiveness: 5.0,
+            band_rms: 1.0,
+        };
+        let d = diagnose(&mut f, band, RES, &opts);
+        assert_eq!(d.kind, FaultKind::None);
+        assert!(d.reason.contains("healthy limit"));
+    }
+}
