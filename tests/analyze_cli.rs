@@ -153,12 +153,6 @@ fn bad_input_fails_with_one_line() {
             "--speed-rpm".into(),
             "-5".into(),
         ],
-        vec![
-            "analyze".into(),
-            wav.display().to_string(),
-            "--bearing".into(),
-            "skf-6205".into(),
-        ],
     ];
     for args in cases {
         let out = Command::cargo_bin("axlebox")

@@ -24,6 +24,13 @@ use super::AnalysisError;
 /// whatever the length.
 pub const TAPS_PER_RELATIVE_BANDWIDTH: f64 = 10.0;
 
+/// Overlap-save block length in taps: each block keeps (factor − 1)/factor
+/// of its outputs, so 8 wastes 1/8 of the work on overlap.
+const BLOCK_TAPS_FACTOR: usize = 8;
+
+/// Shortest overlap-save block, points: below this FFT overhead dominates.
+const MIN_BLOCK: usize = 4096;
+
 /// Fewest taps we design: below this a band-pass has no stop band at all.
 pub const MIN_TAPS: usize = 31;
 
@@ -117,18 +124,55 @@ impl BandPass {
     }
 
     /// Filters `x` with the delay removed (output aligned with input, same
-    /// length), by FFT convolution zero-padded so nothing wraps around.
+    /// length): linear convolution by overlap-save in FFT blocks of
+    /// [`BLOCK_TAPS_FACTOR`]·taps (≥ [`MIN_BLOCK`]) points, so the work is
+    /// cache-sized whatever the record length.
     pub fn apply(&self, x: &[f64], planner: &mut Planner) -> Vec<f64> {
         let l = self.taps.len();
-        let n = smooth_len(x.len() + l - 1);
-        let mut xs = planner.real_spectrum(x, n);
-        let hs = planner.real_spectrum(&self.taps, n);
-        for (a, b) in xs.iter_mut().zip(&hs) {
-            *a *= *b;
-        }
-        let full = planner.real_signal(&mut xs, n);
+        let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
+        let hop = n_fft - (l - 1);
+        let h = planner.real_spectrum(&self.taps, n_fft);
+        let fwd = planner.forward_real(n_fft);
+        let inv = planner.inverse_real(n_fft);
+        let mut frame = fwd.make_input_vec();
+        let mut spec = fwd.make_output_vec();
+        let mut out_frame = inv.make_output_vec();
         let delay = (l - 1) / 2;
-        full[delay..delay + x.len()].to_vec()
+        let mut y = vec![0.0; x.len()];
+        let scale = 1.0 / n_fft as f64;
+        // Full convolution output index m = n + delay; block b yields
+        // m ∈ [b·hop, b·hop + hop), from inputs [b·hop − (l − 1), b·hop + hop).
+        let total = x.len() + delay;
+        let mut m0 = 0usize;
+        while m0 < total {
+            for (i, v) in frame.iter_mut().enumerate() {
+                let idx = m0 as isize - (l as isize - 1) + i as isize;
+                *v = if idx >= 0 && (idx as usize) < x.len() {
+                    x[idx as usize]
+                } else {
+                    0.0
+                };
+            }
+            fwd.process(&mut frame, &mut spec)
+                .expect("buffer lengths come from the plan");
+            for (s, hk) in spec.iter_mut().zip(&h) {
+                *s *= *hk;
+            }
+            spec[0].im = 0.0;
+            if n_fft % 2 == 0 {
+                spec[n_fft / 2].im = 0.0;
+            }
+            inv.process(&mut spec, &mut out_frame)
+                .expect("buffer lengths come from the plan");
+            for j in 0..hop {
+                let m = m0 + j;
+                if m >= delay && m - delay < x.len() {
+                    y[m - delay] = out_frame[l - 1 + j] * scale;
+                }
+            }
+            m0 += hop;
+        }
+        y
     }
 
     /// Gain |H(f)| at `f_hz` for a sampling rate `fs_hz`.

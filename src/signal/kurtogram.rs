@@ -22,10 +22,10 @@
 
 use rustfft::num_complex::Complex;
 
-/// Taps of the prototype half-band low-pass. Antoni (2007) uses 16; an odd
-/// length keeps it symmetric. Longer filters separate neighbouring bands
-/// better but cost proportionally.
-const PROTOTYPE_TAPS: usize = 25;
+/// Taps of the prototype low-pass: Antoni's (2007) 16. The tree's cost is
+/// proportional to it (it dominates the analysis time of long records);
+/// longer filters would separate neighbouring bands a little better.
+const PROTOTYPE_TAPS: usize = 16;
 
 /// Fewest samples a node may hold for its kurtosis to be estimated: the
 /// estimator's standard deviation for Gaussian noise is ≈ 2/√n, so 2048
@@ -91,9 +91,13 @@ impl Bank {
                 })
                 .collect()
         };
+        let reversed = |mut v: Vec<Complex<f64>>| {
+            v.reverse();
+            v
+        };
         Self {
-            lo: modulate(0.125),
-            hi: modulate(0.375),
+            lo: reversed(modulate(0.125)),
+            hi: reversed(modulate(0.375)),
         }
     }
 }
@@ -116,27 +120,47 @@ fn prototype_lowpass(taps: usize, cut: f64) -> Vec<f64> {
 }
 
 /// Filters by `h` and keeps every second output (valid part only); the
-/// upper child is shifted down by a quarter of the input rate.
-fn split(input: &[Complex<f64>], h: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
+/// upper child is shifted down by a quarter of the input rate. `h` is
+/// stored time-reversed, so each output is a forward dot product the
+/// compiler can vectorise.
+fn split(input: &[Complex<f64>], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
     out.clear();
-    let l = h.len();
+    let l = h_rev.len();
     if input.len() < l {
         return;
     }
-    let mut start = l - 1;
-    let mut m = 0usize;
-    while start < input.len() {
-        let mut acc = Complex::new(0.0, 0.0);
-        let window = &input[start + 1 - l..=start];
-        for (hk, xk) in h.iter().zip(window.iter().rev()) {
-            acc += hk * xk;
+    let outputs = (input.len() - l) / 2 + 1;
+    out.reserve(outputs);
+    for m in 0..outputs {
+        let window = &input[2 * m..2 * m + l];
+        let (mut re, mut im) = (0.0, 0.0);
+        for (hk, xk) in h_rev.iter().zip(window) {
+            re += hk.re * xk.re - hk.im * xk.im;
+            im += hk.re * xk.im + hk.im * xk.re;
         }
-        if shift && m % 2 == 1 {
-            acc = -acc;
+        let sign = if shift && m % 2 == 1 { -1.0 } else { 1.0 };
+        out.push(Complex::new(sign * re, sign * im));
+    }
+}
+
+/// The first split of the real input: real samples times complex taps.
+fn split_real(input: &[f64], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
+    out.clear();
+    let l = h_rev.len();
+    if input.len() < l {
+        return;
+    }
+    let outputs = (input.len() - l) / 2 + 1;
+    out.reserve(outputs);
+    for m in 0..outputs {
+        let window = &input[2 * m..2 * m + l];
+        let (mut re, mut im) = (0.0, 0.0);
+        for (hk, &xk) in h_rev.iter().zip(window) {
+            re += hk.re * xk;
+            im += hk.im * xk;
         }
-        out.push(acc);
-        start += 2;
-        m += 1;
+        let sign = if shift && m % 2 == 1 { -1.0 } else { 1.0 };
+        out.push(Complex::new(sign * re, sign * im));
     }
 }
 
@@ -194,11 +218,15 @@ pub fn fast_kurtogram(x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogr
         last += 1;
     }
     let bank = Bank::new();
-    let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
-    let root: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v - mean, 0.0)).collect();
     let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
-    descend(&root, 1, 0, &bank, last, &mut kurtosis);
-    drop(root);
+    // Level 1 from the real record directly (half the multiplications);
+    // the children's kurtosis removes their own means.
+    for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
+        let mut c = Vec::new();
+        split_real(x, h, shift, &mut c);
+        kurtosis[0][child] = complex_kurtosis(&c);
+        descend(&c, 2, child, &bank, last, &mut kurtosis);
+    }
     let mut best = (1usize, 0usize);
     let mut best_k = f64::NEG_INFINITY;
     for (k, row) in kurtosis.iter().enumerate() {
