@@ -62,29 +62,43 @@ fn rows(case: &CaseOutcome, link: Option<&str>) -> Vec<ResultRow> {
         .collect()
 }
 
+/// One variant's sweep: fault sizes, ACSF and peak acceleration.
+struct SweepData {
+    variant: Variant,
+    size_mm: Vec<f64>,
+    acsf: Vec<f64>,
+    peak_m_s2: Vec<f64>,
+}
+
 /// ACSF (upper) and peak acceleration (lower) against fault size, per variant.
 fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, ReplicationError> {
     if case.sweep.fault_sizes_mm.len() < 2 {
         return Ok(None);
     }
     let family = case_family(case).unwrap_or(Family::Outer);
-    let data: Vec<(Variant, Vec<f64>, Vec<f64>, Vec<f64>)> = [Variant::Paper, Variant::Consistent]
+    let data: Vec<SweepData> = [Variant::Paper, Variant::Consistent]
         .into_iter()
-        .map(|v| {
-            let runs: Vec<_> = outcome.runs.iter().filter(|r| r.variant == v).collect();
-            let x = runs.iter().map(|r| r.fault_size_mm).collect();
-            let acsf = runs
+        .map(|variant| {
+            let runs: Vec<_> = outcome
+                .runs
                 .iter()
-                .map(|r| super::checks::metric_of(r, family, Metric::Acsf))
+                .filter(|r| r.variant == variant)
                 .collect();
-            let peak = runs.iter().map(|r| r.peak_accel_m_s2).collect();
-            (v, x, acsf, peak)
+            SweepData {
+                variant,
+                size_mm: runs.iter().map(|r| r.fault_size_mm).collect(),
+                acsf: runs
+                    .iter()
+                    .map(|r| super::checks::metric_of(r, family, Metric::Acsf))
+                    .collect(),
+                peak_m_s2: runs.iter().map(|r| r.peak_accel_m_s2).collect(),
+            }
         })
-        .filter(|(_, x, _, _): &(Variant, Vec<f64>, Vec<f64>, Vec<f64>)| !x.is_empty())
+        .filter(|d| !d.size_mm.is_empty())
         .collect();
     let names: Vec<String> = data
         .iter()
-        .map(|d| format!("{:?}", d.0).to_lowercase())
+        .map(|d| format!("{:?}", d.variant).to_lowercase())
         .collect();
     let upper: Vec<SweepSeries> = data
         .iter()
@@ -92,8 +106,8 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         .enumerate()
         .map(|(i, (d, n))| SweepSeries {
             name: n,
-            x: &d.1,
-            y: &d.2,
+            x: &d.size_mm,
+            y: &d.acsf,
             marker: if i == 0 {
                 Marker::Circle
             } else {
@@ -109,8 +123,8 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         .enumerate()
         .map(|(i, (d, n))| SweepSeries {
             name: n,
-            x: &d.1,
-            y: &d.3,
+            x: &d.size_mm,
+            y: &d.peak_m_s2,
             marker: if i == 0 {
                 Marker::Circle
             } else {
