@@ -6,9 +6,10 @@
 mod tracker_common;
 
 use axlebox::bearing::Preset;
+use axlebox::signal::{analyze, AnalysisOptions};
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile, Tabulated};
 use axlebox::tracker::{track, TrackerOptions};
-use tracker_common::{fault_order_with, z_quantiles, rel_rms_error, Recipe, FS_HZ};
+use tracker_common::{rel_rms_error, z_quantiles, Recipe, FS_HZ};
 
 /// The contract's bound on the relative RMS speed error (speed above 20 %
 /// of its maximum, first and last 5 % excluded).
@@ -20,7 +21,7 @@ fn ramp(from_rpm: f64, to_rpm: f64, duration_s: f64) -> SpeedProfile {
     SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration_s], vec![from_rpm, to_rpm]).unwrap())
 }
 
-fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> f64 {
+fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> axlebox::tracker::SpeedTrack {
     let orders = Preset::CrhAxlebox.geometry().orders();
     let x = recipe.samples();
     let t = track(&x, FS_HZ, &orders, opts).expect("track");
@@ -35,22 +36,50 @@ fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> f64 {
         t.warnings
     );
     assert!(err <= MAX_REL_RMS, "{name}: {:.3} % > 1 %", 100.0 * err);
-    let band = t.diagnostics.envelope_band;
-    let found = fault_order_with(
+    // The analysis (axlebox::signal) under the estimated speed: the line at
+    // the fault order must come out within 0.5 %.
+    let analysis = analyze(
         &x,
         FS_HZ,
         &t.to_profile(),
-        (band.lo_hz, band.hi_hz),
-        recipe.fault_order,
-    );
+        &orders,
+        &AnalysisOptions::default(),
+    )
+    .expect("analysis");
+    let peak = analysis
+        .faults
+        .iter()
+        .flat_map(|f| f.harmonics.iter())
+        .find(|h| ((h.expected_order - recipe.fault_order) / recipe.fault_order).abs() < 1e-9)
+        .expect("the fault order is one of the analysed harmonics");
+    let found = peak.found_order;
     let order_err = (found - recipe.fault_order) / recipe.fault_order;
     println!(
-        "{name}: 1x fault order with the estimated speed {found:.4} (true {:.4}, {:+.4} %)",
+        "{name}: fault order with the estimated speed {found:.4} (true {:.4}, {:+.4} %, significant {})",
         recipe.fault_order,
+        100.0 * order_err,
+        peak.significant
+    );
+    assert!(peak.significant, "{name}: fault line not significant");
+    assert!(
+        order_err.abs() <= MAX_ORDER_ERROR,
+        "{name}: order off by {:.3} %",
         100.0 * order_err
     );
-    assert!(order_err.abs() <= MAX_ORDER_ERROR, "{name}: order off by {:.3} %", 100.0 * order_err);
-    err
+    t
+}
+
+/// The fitted quartic against the input curve, same metric and span.
+fn check_fit(name: &str, t: &axlebox::tracker::SpeedTrack, recipe: &Recipe) {
+    let fit = t.fit.as_ref().expect("fit asked for");
+    let fitted: Vec<f64> = t.time_s.iter().map(|&x| fit.eval(x)).collect();
+    let err = rel_rms_error(&t.time_s, &fitted, &recipe.profile, recipe.duration_s);
+    println!(
+        "{name}: fitted {} ; relative RMS vs input {:.4} %",
+        fit.formula(),
+        100.0 * err
+    );
+    assert!(err <= MAX_REL_RMS, "{name}: fit {:.3} % > 1 %", 100.0 * err);
 }
 
 #[test]
@@ -88,5 +117,28 @@ fn papers_outer_quartic_rise_hold_fall_60_s() {
     );
     let mut r = Recipe::new(profile, 60.0, o.bpfo);
     r.seed = 4;
-    check("quartic / outer", &r, &TrackerOptions::default());
+    let opts = TrackerOptions {
+        fit_degree: Some(4),
+        ..TrackerOptions::default()
+    };
+    let t = check("quartic / outer", &r, &opts);
+    check_fit("quartic / outer", &t, &r);
+}
+
+#[test]
+fn papers_inner_quartic_rise_hold_fall_60_s() {
+    let o = Preset::CrhAxlebox.geometry().orders();
+    // Sec. 4.2.2: f(t) = −0.0028 t⁴ + 0.3423 t³ − 14.3913 t² + 251.987 t − 6.0213e−4.
+    let profile = SpeedProfile::Polynomial(
+        Polynomial::new(vec![-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4], 60.0).unwrap(),
+    );
+    let mut r = Recipe::new(profile, 60.0, o.bpfi);
+    r.modulation = Some((1.0, 0.5));
+    r.seed = 5;
+    let opts = TrackerOptions {
+        fit_degree: Some(4),
+        ..TrackerOptions::default()
+    };
+    let t = check("quartic / inner", &r, &opts);
+    check_fit("quartic / inner", &t, &r);
 }

@@ -5,10 +5,22 @@
 //! soon as another line is locally stronger; summing a comb of orders makes
 //! the true speed the only candidate at which *all* of them line up. The
 //! fault families are scale copies of each other (BPFO harmonics at speed s
-//! coincide with BPFI harmonics at s·BPFO/BPFI), so only the shaft lines of
-//! the raw signal tell them apart: the likelihood is the shaft evidence plus
-//! the best single fault family, not the sum of all families (which would add
-//! the noise of the absent ones).
+//! coincide with BPFI harmonics at s·BPFO/BPFI), and the shaft harmonics that
+//! the envelope of real records carries (load-zone and unbalance modulation)
+//! are one more such series: at s/BPFI a "BPFI family" fits the envelope's
+//! shaft lines exactly. Only the shaft lines tell the scale copies apart.
+//! The likelihood of a candidate is therefore
+//!
+//! raw shaft score + min(envelope shaft evidence, raw shaft score⁺)
+//! + the best single fault family's score,
+//!
+//! where a family's score is its harmonics' evidence minus half its half
+//! orders' (against the sub-harmonic lock at twice the speed). The envelope's
+//! shaft lines only corroborate the raw ones: at BPFO × the true speed they
+//! coincide with the BPFO harmonics, and scored on their own they made that
+//! super-harmonic win on synthetic records; without them CWRU records locked
+//! on fault families fitted to the envelope's shaft lines. Summing only the
+//! best fault family avoids adding the noise of the absent ones.
 //!
 //! # References
 //! - Q. Leclère, H. André, J. Antoni, *A multi-order probabilistic approach
@@ -22,9 +34,26 @@ use super::tfr::Tfr;
 /// energy of a squared-envelope impulse train while staying below the
 /// envelope band edge at the top of the speed range.
 pub(crate) const FAULT_HARMONICS: usize = 3;
-/// Harmonics of the shaft order in the raw low band (1×, 2×, 3×): unbalance,
-/// misalignment and looseness.
+/// Harmonics of the shaft order in the raw low band and in the envelope
+/// (1×, 2×, 3×): unbalance, misalignment, looseness, load-zone modulation.
 pub(crate) const SHAFT_HARMONICS: usize = 3;
+/// Lookups per family and candidate: its harmonics and the half orders
+/// between them.
+const LOOKUPS_PER_FAMILY: usize = 2 * FAULT_HARMONICS;
+/// Weight of the half-order evidence subtracted from a family's score. A
+/// candidate at twice the true speed sees the true odd harmonics at its
+/// half orders; subtracting them keeps it from winning on the even ones
+/// (the harmonic lock Leclère et al. name as trackers' main failure). Half
+/// weight, because the half orders of the true speed hold noise, which adds
+/// variance to every score.
+const HALF_ORDER_WEIGHT: f32 = 0.5;
+/// Lowest usable bin of a line: 8 bins of the 2× zero-padded spectrum are
+/// 4 cycles per window, clear of the Hann window's DC lobe and of the
+/// envelope's slow amplitude trend (with 4 bins, a speed oscillating at
+/// 0.25 Hz leaked enough to bury a roller comb: ridge z 2.9 instead of 7).
+const MIN_LINE_BIN: f64 = 8.0;
+// `family_evidence` reads every family in chunks of one size.
+const _: () = assert!(SHAFT_HARMONICS == FAULT_HARMONICS);
 
 /// Which signal a line is read from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -41,6 +70,8 @@ pub(crate) enum Source {
 pub enum Family {
     /// Shaft harmonics of the raw signal.
     Shaft,
+    /// Shaft harmonics of the squared envelope.
+    ShaftEnvelope,
     /// Outer-race ball pass, BPFO.
     Outer,
     /// Inner-race ball pass, BPFI.
@@ -55,13 +86,23 @@ impl Family {
     /// The family's fundamental order.
     pub(crate) fn order(self, o: &CharacteristicOrders) -> f64 {
         match self {
-            Family::Shaft => 1.0,
+            Family::Shaft | Family::ShaftEnvelope => 1.0,
             Family::Outer => o.bpfo,
             Family::Inner => o.bpfi,
             Family::RollerBothRaces => 2.0 * o.bsf,
             Family::RollerSpin => o.bsf,
         }
     }
+
+    /// Every family, shaft families first (the comb's line order).
+    pub(crate) const ALL: [Family; 6] = [
+        Family::Shaft,
+        Family::ShaftEnvelope,
+        Family::Outer,
+        Family::Inner,
+        Family::RollerBothRaces,
+        Family::RollerSpin,
+    ];
 
     /// The fault families in the comb (all but the shaft).
     pub(crate) const FAULTS: [Family; 4] = [
@@ -82,7 +123,7 @@ impl Family {
     /// Number of harmonics in the comb.
     pub(crate) fn harmonics(self) -> usize {
         match self {
-            Family::Shaft => SHAFT_HARMONICS,
+            Family::Shaft | Family::ShaftEnvelope => SHAFT_HARMONICS,
             _ => FAULT_HARMONICS,
         }
     }
@@ -90,8 +131,8 @@ impl Family {
 
 /// Highest order read from `source`.
 pub(crate) fn max_order(orders: &CharacteristicOrders, source: Source) -> f64 {
-    std::iter::once(Family::Shaft)
-        .chain(Family::FAULTS)
+    Family::ALL
+        .into_iter()
         .filter(|f| f.source() == source)
         .map(|f| f.order(orders) * f.harmonics() as f64)
         .fold(0.0, f64::max)
@@ -157,10 +198,8 @@ impl Comb {
         tfrs: &[Tfr],
         choice: &TfrChoice,
     ) -> Self {
-        let families: Vec<Family> = std::iter::once(Family::Shaft)
-            .chain(Family::FAULTS)
-            .collect();
-        let per_speed: usize = families.iter().map(|f| f.harmonics()).sum();
+        let families = Family::ALL;
+        let per_speed = families.len() * LOOKUPS_PER_FAMILY;
         let mut lookups = Vec::with_capacity(grid.speed_rpm.len() * per_speed);
         for (j, &rpm) in grid.speed_rpm.iter().enumerate() {
             let shaft_hz = rpm / 60.0;
@@ -170,11 +209,17 @@ impl Comb {
                     Source::Envelope => choice.envelope[j],
                 };
                 let tfr = &tfrs[t];
-                for h in 1..=fam.harmonics() {
-                    let pos = fam.order(orders) * h as f64 * shaft_hz / tfr.df_hz;
-                    // Lines within a bin or two of DC sit in the floor of the
-                    // envelope's slow amplitude trend: no evidence there.
-                    let usable = pos >= 2.0 && pos < (tfr.n_bins - 1) as f64;
+                // Harmonics h = 1, 2, 3, then the half orders h − ½ between
+                // them.
+                let multiples = (1..=FAULT_HARMONICS)
+                    .map(|h| h as f64)
+                    .chain((1..=FAULT_HARMONICS).map(|h| h as f64 - 0.5));
+                for m in multiples {
+                    let pos = fam.order(orders) * m * shaft_hz / tfr.df_hz;
+                    // A line must complete a few cycles in the window to be
+                    // told from the DC lobe and the envelope's slow
+                    // amplitude trend; closer to DC there is no evidence.
+                    let usable = pos >= MIN_LINE_BIN && pos < (tfr.n_bins - 1) as f64;
                     lookups.push(usable.then(|| Lookup {
                         tfr: t as u16,
                         bin: pos.floor() as u32,
@@ -192,35 +237,39 @@ impl Comb {
             Some(l) => tfrs[l.tfr as usize].at(frame, l.bin, l.frac),
             None => 0.0,
         };
+        // Score of one family: its harmonics minus a share of its half
+        // orders.
+        let score = |fam: &[Option<Lookup>]| {
+            let (lines, halves) = fam.split_at(FAULT_HARMONICS);
+            lines.iter().map(read).sum::<f32>()
+                - HALF_ORDER_WEIGHT * halves.iter().map(read).sum::<f32>()
+        };
         for (o, row) in out
             .iter_mut()
             .zip(self.lookups.chunks_exact(self.per_speed))
         {
-            let (shaft, faults) = row.split_at(SHAFT_HARMONICS);
-            let shaft: f32 = shaft.iter().map(read).sum();
-            let best = faults
-                .chunks_exact(FAULT_HARMONICS)
-                .map(|fam| fam.iter().map(read).sum::<f32>())
-                .fold(f32::NEG_INFINITY, f32::max);
-            *o = shaft + best;
+            let mut fams = row.chunks_exact(LOOKUPS_PER_FAMILY);
+            let raw = score(fams.next().expect("raw shaft family"));
+            let env = fams.next().expect("envelope shaft family")[..FAULT_HARMONICS]
+                .iter()
+                .map(read)
+                .sum::<f32>();
+            let best = fams.map(score).fold(f32::NEG_INFINITY, f32::max);
+            *o = raw + env.min(raw.max(0.0)) + best;
         }
     }
 
-    /// Evidence of each family (shaft first, then [`Family::FAULTS`]) at
-    /// speed index `j` in `frame`.
-    pub(crate) fn family_evidence(&self, tfrs: &[Tfr], frame: usize, j: usize) -> [f32; 5] {
+    /// Evidence of each family (in [`Family::ALL`] order) at speed index
+    /// `j` in `frame`.
+    pub(crate) fn family_evidence(&self, tfrs: &[Tfr], frame: usize, j: usize) -> [f32; 6] {
         let row = &self.lookups[j * self.per_speed..(j + 1) * self.per_speed];
         let read = |l: &Option<Lookup>| match l {
             Some(l) => tfrs[l.tfr as usize].at(frame, l.bin, l.frac),
             None => 0.0,
         };
-        let mut out = [0.0; 5];
-        out[0] = row[..SHAFT_HARMONICS].iter().map(read).sum();
-        for (k, fam) in row[SHAFT_HARMONICS..]
-            .chunks_exact(FAULT_HARMONICS)
-            .enumerate()
-        {
-            out[k + 1] = fam.iter().map(read).sum();
+        let mut out = [0.0; 6];
+        for (o, fam) in out.iter_mut().zip(row.chunks_exact(LOOKUPS_PER_FAMILY)) {
+            *o = fam[..FAULT_HARMONICS].iter().map(read).sum();
         }
         out
     }

@@ -60,8 +60,10 @@ impl RangeCheck {
     /// whose unconstrained ridge sits at `free`.
     pub(crate) fn flag(&self, row: &[f32], ridge: usize, free: usize, conf: f64) -> RowFlag {
         let (lo, hi) = self.core;
-        let outside_wins = row[free] >= row[ridge]
-            && confidence_of(row[free] as f64) >= super::CONFIDENT;
+        // The free ridge is the best path overall; where it leaves the range
+        // with evidence above noise and above the in-range ridge's, the
+        // in-range ridge is following a sub- or super-harmonic.
+        let outside_wins = row[free] > row[ridge] && row[free] as f64 > Z_NOISE;
         if free < lo && outside_wins {
             RowFlag::BelowRange
         } else if free > hi && outside_wins {
@@ -106,7 +108,7 @@ mod tests {
         assert_eq!(check.flag(&row, 15, 25, 1.0), RowFlag::AboveRange);
         assert_eq!(check.flag(&row, 15, 3, 1.0), RowFlag::BelowRange);
         // Weak evidence outside the range (noise) does not count.
-        row[25] = 4.5;
+        row[25] = 3.5;
         assert_eq!(check.flag(&row, 15, 25, 0.2), RowFlag::LowConfidence);
         assert_eq!(check.flag(&row, 15, 15, 1.0), RowFlag::Confident);
         assert_eq!(check.flag(&row, 10, 10, 0.1), RowFlag::BelowRange);

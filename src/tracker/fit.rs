@@ -58,8 +58,8 @@ impl PolyFit {
         for k in 0..=degree {
             let sk = scaled[k] / h.powi(k as i32);
             let mut binom = 1.0;
-            for i in 0..=k {
-                ascending[i] += sk * binom * (-c).powi((k - i) as i32);
+            for (i, a) in ascending.iter_mut().enumerate().take(k + 1) {
+                *a += sk * binom * (-c).powi((k - i) as i32);
                 binom = binom * (k - i) as f64 / (i + 1) as f64;
             }
         }

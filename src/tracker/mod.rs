@@ -13,7 +13,9 @@
 //! 3. a multi-order comb (shaft 1×–3×, BPFO, BPFI, 2×BSF, BSF and their
 //!    harmonics) scores every candidate speed in every frame ([`comb`]);
 //! 4. a Viterbi ridge with an acceleration bound picks the path ([`ridge`]);
-//!    each frame gets a confidence and flags ([`confidence`]);
+//!    the comb is then re-evaluated with one window per frame, sized for the
+//!    speed found there, and the ridge re-run ([`adaptive`]); each frame
+//!    gets a confidence and flags ([`confidence`]);
 //! 5. the ridge is refined by angular resampling, order-domain band-pass and
 //!    phase demodulation of the strongest lines ([`refine`]);
 //! 6. optionally a polynomial is fitted ([`fit`]).
@@ -25,6 +27,7 @@
 //!   of instantaneous rotational speed with large fluctuations*, MSSP 38
 //!   (2013) 96–102.
 
+mod adaptive;
 mod comb;
 mod confidence;
 mod error;
@@ -125,6 +128,10 @@ pub struct TrackDiagnostics {
     pub dominant_family: Family,
     /// Orders whose phase refined the ridge (empty without refinement).
     pub refinement_orders: Vec<f64>,
+    /// Measured over kinematic order of the dominant fault family's lines
+    /// (roller slip, typically 0.98–1.0 on real bearings); 1 when the shaft
+    /// lines were too weak to measure it or without refinement.
+    pub fault_order_ratio: f64,
     /// Robust z-score of the comb likelihood at the ridge, per frame (frame
     /// i at i · hop_s): the evidence behind each confidence value.
     #[serde(skip)]

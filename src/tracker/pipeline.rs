@@ -5,6 +5,7 @@ use rustfft::FftPlanner;
 
 use crate::bearing::CharacteristicOrders;
 
+use super::adaptive::{adaptive_likelihood, AdaptiveInput};
 use super::comb::{max_order, Comb, Family, Source, SpeedGrid, TfrChoice};
 use super::confidence::{confidence_of, zscore_rows, RangeCheck};
 use super::kurtosis::kurtosis_band;
@@ -156,6 +157,31 @@ pub fn track(
         max_step_rpm,
         penalty_per_rpm: PENALTY_AT_MAX_STEP / max_step_rpm,
     };
+    // The ridge free to leave the range: the first pass's best guess of the
+    // shaft's speed, which sizes the second pass's windows.
+    let first = viterbi(&lik, n_grid, 0, &grid.speed_rpm, rule);
+    let reference_rpm: Vec<f64> = first.iter().map(|&j| grid.speed_rpm[j]).collect();
+    let (raw_low, raw_rate) = raw_spec.lowpass(
+        raw_cut_hz,
+        TAPER_FRACTION * raw_cut_hz,
+        (1.0 + TAPER_FRACTION) * raw_cut_hz / (0.5 * PASSBAND_OF_NYQUIST),
+        &mut rp,
+    );
+    let n_raw = ((duration_s * raw_rate).round() as usize).min(raw_low.len());
+    let mut lik = adaptive_likelihood(&AdaptiveInput {
+        envelope: &envelope,
+        env_rate_hz: env_rate,
+        env_max_hz: (max_order(orders, Source::Envelope) * hi_rpm / 60.0).min(band_w),
+        raw: &raw_low[..n_raw],
+        raw_rate_hz: raw_rate,
+        raw_max_hz: raw_cut_hz,
+        orders,
+        grid: &grid,
+        reference_rpm: &reference_rpm,
+        window_revolutions: opts.window_revolutions,
+        hop_s: opts.hop_s,
+    });
+    zscore_rows(&mut lik, n_grid);
     let path = viterbi(&lik, n_grid, j0, core, rule);
     // The same ridge, free to leave the range: where it does with stronger
     // evidence, the in-range ridge follows a sub- or super-harmonic.
@@ -199,21 +225,24 @@ pub fn track(
         .iter()
         .map(|&t| frame_flag[((t / opts.hop_s).round() as usize).min(n_frames - 1)])
         .collect();
-    let (speed_rpm, refinement_orders) = match opts.refinement {
-        Refinement::None => (coarse, Vec::new()),
-        Refinement::PhaseDemodulation => refine(&RefineInput {
-            envelope: &env_spec,
-            raw: &raw_spec,
-            orders,
-            dominant,
-            time_s: &time_s,
-            coarse_rpm: &coarse,
-            trusted: &flags
-                .iter()
-                .map(|f| *f == RowFlag::Confident)
-                .collect::<Vec<_>>(),
-            duration_s,
-        }),
+    let (speed_rpm, refinement_orders, fault_order_ratio) = match opts.refinement {
+        Refinement::None => (coarse, Vec::new(), 1.0),
+        Refinement::PhaseDemodulation => {
+            let r = refine(&RefineInput {
+                envelope: &env_spec,
+                raw: &raw_spec,
+                orders,
+                dominant,
+                time_s: &time_s,
+                coarse_rpm: &coarse,
+                trusted: &flags
+                    .iter()
+                    .map(|f| *f == RowFlag::Confident)
+                    .collect::<Vec<_>>(),
+                duration_s,
+            });
+            (r.speed_rpm, r.orders, r.fault_order_ratio)
+        }
     };
 
     let mut track = SpeedTrack {
@@ -227,6 +256,7 @@ pub fn track(
             envelope_band: band,
             dominant_family: dominant,
             refinement_orders,
+            fault_order_ratio,
             ridge_z,
         },
     };
@@ -306,7 +336,7 @@ fn dominant_family(
     j0: usize,
     flags: &[RowFlag],
 ) -> Family {
-    let mut total = [0.0f64; 5];
+    let mut total = [0.0f64; 6];
     for (f, (&p, flag)) in path.iter().zip(flags).enumerate() {
         if *flag != RowFlag::Confident {
             continue;
@@ -315,10 +345,10 @@ fn dominant_family(
             *t += e as f64;
         }
     }
-    let k = (1..5)
+    let k = (2..6)
         .max_by(|&a, &b| total[a].total_cmp(&total[b]))
         .expect("four fault families");
-    Family::FAULTS[k - 1]
+    Family::FAULTS[k - 2]
 }
 
 /// Linear interpolation of (x, y) at `t`, held at the ends.

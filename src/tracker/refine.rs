@@ -49,8 +49,14 @@ const TIME_OVERSAMPLING: f64 = 8.0;
 const PASSES: usize = 2;
 /// Combined o²·SNR below which a row keeps its previous estimate.
 const MIN_WEIGHT: f64 = 4.0;
-/// Shaft harmonics of the raw signal used (1×, 2×).
+/// Shaft harmonics used, in the raw signal and in the envelope (1×, 2×).
 const SHAFT_LINES: usize = 2;
+/// Largest fault-order slip accepted, fraction: rolling bearings slip 1–2 %
+/// (Randall & Antoni, MSSP 25 (2011) 485–520, Sec. 2.1), rarely more.
+const MAX_SLIP: f64 = 0.05;
+/// Mean per-row weight (o²·SNR, shaft and fault lines both seen) needed to
+/// measure the slip; below it the kinematic orders are taken as exact.
+const MIN_CALIBRATION_WEIGHT: f64 = 1.0;
 
 /// What [`refine`] works on.
 pub(crate) struct RefineInput<'a> {
@@ -69,33 +75,59 @@ pub(crate) struct RefineInput<'a> {
     pub duration_s: f64,
 }
 
+/// What the refinement found besides the speed.
+pub(crate) struct Refined {
+    /// Speed per row, rpm.
+    pub speed_rpm: Vec<f64>,
+    /// Orders demodulated.
+    pub orders: Vec<f64>,
+    /// Measured / kinematic order of the fault lines (slip), 1 when the
+    /// shaft lines were too weak to measure it.
+    pub fault_order_ratio: f64,
+}
+
 /// One signal and the orders demodulated in it.
 struct Channel {
     x: Vec<f64>,
     rate_hz: f64,
-    lines: Vec<f64>,
+    /// (order, is a shaft harmonic).
+    lines: Vec<(f64, bool)>,
 }
 
-/// Refined speed per row, and the orders used.
-pub(crate) fn refine(input: &RefineInput) -> (Vec<f64>, Vec<f64>) {
+/// Per-row speed ratio (true / current) and its weight, of one line group.
+#[derive(Clone)]
+struct Votes {
+    num: Vec<f64>,
+    den: Vec<f64>,
+}
+
+impl Votes {
+    fn new(n: usize) -> Self {
+        Self {
+            num: vec![0.0; n],
+            den: vec![0.0; n],
+        }
+    }
+
+    fn ratio(&self, i: usize) -> f64 {
+        self.num[i] / self.den[i]
+    }
+}
+
+/// Refined speed per row, the orders used and the measured slip.
+pub(crate) fn refine(input: &RefineInput) -> Refined {
     let mut rp = RealFftPlanner::<f64>::new();
     let mut cp = FftPlanner::<f64>::new();
     let top_hz = 1.1 * input.coarse_rpm.iter().copied().fold(0.0, f64::max) / 60.0;
     let fault = input.dominant.order(input.orders);
+    let shaft: Vec<(f64, bool)> = (1..=SHAFT_LINES).map(|h| (h as f64, true)).collect();
+    let mut env_lines: Vec<(f64, bool)> = (1..=FAULT_HARMONICS)
+        .map(|h| (fault * h as f64, false))
+        .collect();
+    env_lines.extend(shaft.iter().copied());
     let mut channels = Vec::new();
-    for (spec, lines) in [
-        (
-            input.envelope,
-            (1..=FAULT_HARMONICS)
-                .map(|h| fault * h as f64)
-                .collect::<Vec<_>>(),
-        ),
-        (
-            input.raw,
-            (1..=SHAFT_LINES).map(|h| h as f64).collect::<Vec<_>>(),
-        ),
-    ] {
-        let max_order = lines.iter().copied().fold(0.0, f64::max) + 1.0;
+    for (spec, lines) in [(input.envelope, env_lines), (input.raw, shaft)] {
+        let max_order = lines.iter().map(|l| l.0).fold(0.0, f64::max) + 1.0;
         let cut = max_order * top_hz;
         let (x, rate_hz) = spec.lowpass(cut, 0.1 * cut, TIME_OVERSAMPLING * cut, &mut rp);
         let n = ((input.duration_s * rate_hz).round() as usize).min(x.len());
@@ -105,8 +137,10 @@ pub(crate) fn refine(input: &RefineInput) -> (Vec<f64>, Vec<f64>) {
             lines,
         });
     }
+    let rows = input.time_s.len();
     let mut used = Vec::new();
     let mut est = input.coarse_rpm.to_vec();
+    let mut fault_order_ratio = 1.0;
     for _ in 0..PASSES {
         let Ok(profile) = Tabulated::new(input.time_s.to_vec(), est.clone()) else {
             break;
@@ -116,42 +150,77 @@ pub(crate) fn refine(input: &RefineInput) -> (Vec<f64>, Vec<f64>) {
             .iter()
             .map(|&t| profile.eval(t).2 / 60.0)
             .collect();
-        let mut num = vec![0.0; est.len()];
-        let mut den = vec![0.0; est.len()];
+        let mut shaft_votes = Votes::new(rows);
+        let mut fault_votes: Vec<Votes> = Vec::new();
         used.clear();
         for ch in &channels {
-            let max_order = ch.lines.iter().copied().fold(0.0, f64::max) + 1.0;
+            let max_order = ch.lines.iter().map(|l| l.0).fold(0.0, f64::max) + 1.0;
             let spr = (ANGLE_OVERSAMPLING * max_order).ceil();
             let y = resample_to_angle(&ch.x, ch.rate_hz, &profile, spr);
             if y.len() < 16 {
                 continue;
             }
             let spec = Spectrum::of(&y, spr, &mut rp);
-            for &o in &ch.lines {
+            for &(o, is_shaft) in &ch.lines {
                 if o + BAND_HALF_WIDTH_ORDERS >= 0.5 * spr {
                     continue;
                 }
-                demodulate(&spec, o, &row_rev, &mut num, &mut den, &mut cp);
+                let votes = if is_shaft {
+                    &mut shaft_votes
+                } else {
+                    fault_votes.push(Votes::new(rows));
+                    fault_votes.last_mut().expect("just pushed")
+                };
+                demodulate(&spec, o, &row_rev, votes, &mut cp);
                 used.push(o);
             }
         }
+        // Real bearings slip: fault lines sit 0.5–2 % below their kinematic
+        // orders, shaft lines never do. Where both are seen, the fault
+        // lines' ratio to the shaft lines measures the slip; the fault lines
+        // then add their precision without their bias.
+        let mut fault_all = Votes::new(rows);
+        for v in &fault_votes {
+            for i in 0..rows {
+                fault_all.num[i] += v.num[i];
+                fault_all.den[i] += v.den[i];
+            }
+        }
+        let (mut c_num, mut c_den) = (0.0, 0.0);
+        for i in 0..rows {
+            let w = fault_all.den[i].min(shaft_votes.den[i]);
+            if input.trusted[i] && w > 0.0 {
+                c_num += w * fault_all.ratio(i) / shaft_votes.ratio(i);
+                c_den += w;
+            }
+        }
+        fault_order_ratio = if c_den >= MIN_CALIBRATION_WEIGHT * rows as f64 {
+            (c_num / c_den).clamp(1.0 - MAX_SLIP, 1.0 + MAX_SLIP)
+        } else {
+            1.0
+        };
         for (i, e) in est.iter_mut().enumerate() {
-            if input.trusted[i] && den[i] >= MIN_WEIGHT {
-                *e *= num[i] / den[i];
+            let den = shaft_votes.den[i] + fault_all.den[i];
+            if input.trusted[i] && den >= MIN_WEIGHT {
+                let num = shaft_votes.num[i] + fault_all.num[i] / fault_order_ratio;
+                *e *= num / den;
             }
         }
     }
-    (est, used)
+    Refined {
+        speed_rpm: est,
+        orders: used,
+        fault_order_ratio,
+    }
 }
 
 /// Demodulates the line at order `o` and adds, at every row, its weight
-/// o²·SNR into `den` and weight × (o_inst / o) into `num`.
+/// o²·SNR into `votes.den` and weight × (o_inst / o) into `votes.num`.
 fn demodulate(
     spec: &Spectrum,
     o: f64,
     row_rev: &[f64],
-    num: &mut [f64],
-    den: &mut [f64],
+    votes: &mut Votes,
     cp: &mut FftPlanner<f64>,
 ) {
     let band = spec.analytic_band(
@@ -174,7 +243,11 @@ fn demodulate(
     if last < 2 {
         return;
     }
-    for ((&rev, n), d) in row_rev.iter().zip(num.iter_mut()).zip(den.iter_mut()) {
+    for ((&rev, n), d) in row_rev
+        .iter()
+        .zip(votes.num.iter_mut())
+        .zip(votes.den.iter_mut())
+    {
         let u = rev * band.rate_hz;
         let m = (u.floor() as usize).min(last - 1);
         let prod = z[m + 1] * z[m].conj();

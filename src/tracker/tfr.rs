@@ -53,6 +53,98 @@ pub(crate) struct FrameSpec {
     pub max_hz: f64,
 }
 
+/// One window's whitened spectrum, with its buffers (reused frame to frame).
+pub(crate) struct FrameAnalyser {
+    n_win: usize,
+    /// Bin spacing, Hz.
+    pub df_hz: f64,
+    /// Bins kept.
+    pub n_bins: usize,
+    window: Vec<f64>,
+    fft: std::sync::Arc<dyn realfft::RealToComplex<f64>>,
+    buf: Vec<f64>,
+    out: Vec<realfft::num_complex::Complex<f64>>,
+    scratch: Vec<realfft::num_complex::Complex<f64>>,
+    power: Vec<f64>,
+    floor: Vec<f64>,
+    clipped: Vec<f64>,
+    cumsum: Vec<f64>,
+}
+
+impl FrameAnalyser {
+    /// Windows of `n_win` samples at `rate_hz`, bins up to `max_hz`.
+    pub(crate) fn new(
+        rate_hz: f64,
+        n_win: usize,
+        max_hz: f64,
+        planner: &mut RealFftPlanner<f64>,
+    ) -> Self {
+        let n_win = n_win.max(8);
+        let n_fft = super::spectrum::fast_len(ZERO_PAD * n_win);
+        let df_hz = rate_hz / n_fft as f64;
+        let n_bins = ((max_hz / df_hz).floor() as usize).clamp(2, n_fft / 2 + 1);
+        let window = (0..n_win)
+            .map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / n_win as f64).cos())
+            .collect();
+        let fft = planner.plan_fft_forward(n_fft);
+        Self {
+            n_win,
+            df_hz,
+            n_bins,
+            window,
+            buf: fft.make_input_vec(),
+            out: fft.make_output_vec(),
+            scratch: fft.make_scratch_vec(),
+            fft,
+            power: vec![0.0; n_bins],
+            floor: vec![0.0; n_bins],
+            clipped: vec![0.0; n_bins],
+            cumsum: vec![0.0; n_bins + 1],
+        }
+    }
+
+    /// Whitened, compressed spectrum of the window of `x` (at `rate_hz`)
+    /// centred at `centre_s`, into `row` (`n_bins` long). A window entirely
+    /// outside the record gives zeros (no evidence).
+    pub(crate) fn analyse(&mut self, x: &[f64], rate_hz: f64, centre_s: f64, row: &mut [f32]) {
+        let n_win = self.n_win;
+        let centre = (centre_s * rate_hz).round() as i64;
+        let start = centre - (n_win / 2) as i64;
+        self.buf.iter_mut().for_each(|b| *b = 0.0);
+        let lo = start.max(0) as usize;
+        let hi = ((start + n_win as i64).max(0) as usize).min(x.len());
+        if lo >= hi {
+            row.iter_mut().for_each(|v| *v = 0.0);
+            return;
+        }
+        // The local mean (the envelope's DC) would leak into low bins.
+        let mean = x[lo..hi].iter().sum::<f64>() / (hi - lo) as f64;
+        let offset = (lo as i64 - start) as usize;
+        let dst = self.buf[offset..].iter_mut().zip(&self.window[offset..]);
+        for ((b, w), &v) in dst.zip(&x[lo..hi]) {
+            *b = (v - mean) * w;
+        }
+        self.fft
+            .process_with_scratch(&mut self.buf, &mut self.out, &mut self.scratch)
+            .expect("buffer lengths come from the plan");
+        for (p, c) in self.power.iter_mut().zip(&self.out) {
+            *p = c.norm_sqr();
+        }
+        local_mean(&self.power, &mut self.cumsum, &mut self.floor);
+        for ((c, &f), &p) in self.clipped.iter_mut().zip(&self.floor).zip(&self.power) {
+            *c = p.min(FLOOR_CLIP * f);
+        }
+        local_mean(&self.clipped, &mut self.cumsum, &mut self.floor);
+        for ((v, &p), &f) in row.iter_mut().zip(&self.power).zip(&self.floor) {
+            *v = if f > 0.0 {
+                ((p / f).ln_1p() - NOISE_MEAN_LOG) as f32
+            } else {
+                0.0
+            };
+        }
+    }
+}
+
 impl Tfr {
     /// STFT of `x` (sampled at `rate_hz`) on the frame clock of `spec`.
     pub(crate) fn compute(
@@ -61,66 +153,32 @@ impl Tfr {
         spec: &FrameSpec,
         planner: &mut RealFftPlanner<f64>,
     ) -> Self {
-        let n_win = spec.n_win.max(8);
-        let n_fft = super::spectrum::fast_len(ZERO_PAD * n_win);
-        let df_hz = rate_hz / n_fft as f64;
-        let n_bins = ((spec.max_hz / df_hz).floor() as usize).clamp(2, n_fft / 2 + 1);
-        let window: Vec<f64> = (0..n_win)
-            .map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * (i as f64 + 0.5) / n_win as f64).cos())
-            .collect();
-        let fft = planner.plan_fft_forward(n_fft);
-        let mut buf = fft.make_input_vec();
-        let mut out = fft.make_output_vec();
-        let mut scratch = fft.make_scratch_vec();
-        let mut power = vec![0.0; n_bins];
-        let mut floor = vec![0.0; n_bins];
-        let mut clipped = vec![0.0; n_bins];
-        let mut cumsum = vec![0.0; n_bins + 1];
+        let mut fa = FrameAnalyser::new(rate_hz, spec.n_win, spec.max_hz, planner);
+        let n_bins = fa.n_bins;
         let mut g = vec![0.0f32; spec.n_frames * n_bins];
         for (frame, row) in g.chunks_exact_mut(n_bins).enumerate() {
-            let centre = (frame as f64 * spec.hop_s * rate_hz).round() as i64;
-            let start = centre - (n_win / 2) as i64;
-            buf.iter_mut().for_each(|b| *b = 0.0);
-            let mut mean = 0.0;
-            let mut count = 0usize;
-            for (i, b) in buf.iter_mut().enumerate().take(n_win) {
-                let k = start + i as i64;
-                if k >= 0 && (k as usize) < x.len() {
-                    *b = x[k as usize];
-                    mean += *b;
-                    count += 1;
-                }
-            }
-            if count == 0 {
-                continue; // frame entirely outside the record: no evidence
-            }
-            mean /= count as f64;
-            // The local mean (the envelope's DC) would leak into low bins.
-            for (i, b) in buf.iter_mut().enumerate().take(n_win) {
-                let k = start + i as i64;
-                if k >= 0 && (k as usize) < x.len() {
-                    *b = (*b - mean) * window[i];
-                }
-            }
-            fft.process_with_scratch(&mut buf, &mut out, &mut scratch)
-                .expect("buffer lengths come from the plan");
-            for (p, c) in power.iter_mut().zip(&out) {
-                *p = c.norm_sqr();
-            }
-            local_mean(&power, &mut cumsum, &mut floor);
-            for ((c, &f), &p) in clipped.iter_mut().zip(&floor).zip(&power) {
-                *c = p.min(FLOOR_CLIP * f);
-            }
-            local_mean(&clipped, &mut cumsum, &mut floor);
-            for ((v, &p), &f) in row.iter_mut().zip(&power).zip(&floor) {
-                *v = if f > 0.0 {
-                    ((p / f).ln_1p() - NOISE_MEAN_LOG) as f32
-                } else {
-                    0.0
-                };
-            }
+            fa.analyse(x, rate_hz, frame as f64 * spec.hop_s, row);
         }
-        Self { df_hz, n_bins, g }
+        Self {
+            df_hz: fa.df_hz,
+            n_bins,
+            g,
+        }
+    }
+
+    /// A one-frame TFR with the analyser's bins, to be filled by
+    /// [`FrameAnalyser::analyse`] through [`Tfr::row_mut`].
+    pub(crate) fn single_frame(fa: &FrameAnalyser) -> Self {
+        Self {
+            df_hz: fa.df_hz,
+            n_bins: fa.n_bins,
+            g: vec![0.0; fa.n_bins],
+        }
+    }
+
+    /// The first (for a one-frame TFR, the only) row.
+    pub(crate) fn row_mut(&mut self) -> &mut [f32] {
+        &mut self.g[..self.n_bins]
     }
 
     /// Evidence at fractional bin `pos` of `frame`, linearly interpolated.

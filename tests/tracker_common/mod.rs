@@ -116,78 +116,15 @@ pub fn rel_rms_error(
     (sum / count.max(1) as f64).sqrt()
 }
 
-/// The 1× fault order found in the squared-envelope order spectrum when the
-/// record is resampled to the shaft angle of `profile` (an estimated speed):
-/// a minimal order analysis of its own, so the tracker's acceptance does not
-/// wait for `axlebox::signal`. The band is the envelope band; the peak is
-/// searched within ±10 % of `expected_order` and refined by a parabola.
-pub fn fault_order_with(
-    x: &[f64],
-    fs_hz: f64,
-    profile: &SpeedProfile,
-    band_hz: (f64, f64),
-    expected_order: f64,
-) -> f64 {
-    use realfft::num_complex::Complex;
-    use realfft::RealFftPlanner;
-    let n = x.len();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(n);
-    let mut buf = x.to_vec();
-    let mut spec = fwd.make_output_vec();
-    fwd.process(&mut buf, &mut spec).unwrap();
-    // Analytic signal of the band: positive-frequency bins only, doubled.
-    let df = fs_hz / n as f64;
-    let mut full = vec![Complex::new(0.0, 0.0); n];
-    for (k, c) in spec.iter().enumerate() {
-        let f = k as f64 * df;
-        if f >= band_hz.0 && f <= band_hz.1 {
-            full[k] = 2.0 * c / n as f64;
-        }
-    }
-    let mut cplan = rustfft::FftPlanner::<f64>::new();
-    cplan.plan_fft_inverse(n).process(&mut full);
-    let env: Vec<f64> = full.iter().map(|c| c.norm_sqr()).collect();
-    drop(full);
-    // Angular resampling at 64 samples per revolution.
-    let spr = 64.0;
-    let rev: Vec<f64> = (0..n).map(|i| profile.revolutions(i as f64 / fs_hz)).collect();
-    let m_len = (rev[n - 1] * spr).floor() as usize;
-    let mut y = Vec::with_capacity(m_len);
-    let mut i = 0usize;
-    for m in 0..m_len {
-        let target = m as f64 / spr;
-        while i + 2 < n && rev[i + 1] < target {
-            i += 1;
-        }
-        let span = rev[i + 1] - rev[i];
-        let u = if span > 0.0 { ((target - rev[i]) / span).clamp(0.0, 1.0) } else { 0.0 };
-        y.push(env[i] + u * (env[i + 1] - env[i]));
-    }
-    let mean = y.iter().sum::<f64>() / y.len() as f64;
-    let len = y.len();
-    for (k, v) in y.iter_mut().enumerate() {
-        let w = 0.5 - 0.5 * (std::f64::consts::TAU * k as f64 / len as f64).cos();
-        *v = (*v - mean) * w;
-    }
-    // Zero-pad 4× for a finely sampled order axis.
-    y.resize(4 * len, 0.0);
-    let fwd = planner.plan_fft_forward(y.len());
-    let mut ys = fwd.make_output_vec();
-    fwd.process(&mut y, &mut ys).unwrap();
-    let d_order = spr / (4 * len) as f64;
-    let lo = ((0.9 * expected_order) / d_order) as usize;
-    let hi = ((1.1 * expected_order) / d_order) as usize;
-    let k = (lo..=hi).max_by(|&a, &b| ys[a].norm().total_cmp(&ys[b].norm())).unwrap();
-    let (a, b, c) = (ys[k - 1].norm(), ys[k].norm(), ys[k + 1].norm());
-    let delta = 0.5 * (a - c) / (a - 2.0 * b + c);
-    (k as f64 + delta) * d_order
-}
-
 /// "p10 / p50 / p90" of the ridge z-scores, for the test logs.
 pub fn z_quantiles(z: &[f64]) -> String {
     let mut v = z.to_vec();
     v.sort_by(f64::total_cmp);
     let q = |p: f64| v[((v.len() - 1) as f64 * p) as usize];
-    format!("z p10 {:.1} / p50 {:.1} / p90 {:.1}", q(0.1), q(0.5), q(0.9))
+    format!(
+        "z p10 {:.1} / p50 {:.1} / p90 {:.1}",
+        q(0.1),
+        q(0.5),
+        q(0.9)
+    )
 }
