@@ -1,7 +1,8 @@
 //! Roller–race contact: the Hertz power law P = K_t·δ^(10/9) (Eq. 7) and the
 //! per-bearing force sums (Eqs. 6, 8, 16).
 
-use super::{FaultGeometry, MAX_ROLLERS};
+use super::roller_loop::{RaceFault, RollerLoad, RollerSet};
+use super::FaultGeometry;
 
 /// The contact exponent n of Eq. 7 (line contact of a roller).
 pub const HERTZ_EXPONENT: f64 = 10.0 / 9.0;
@@ -11,39 +12,84 @@ pub const HERTZ_EXPONENT: f64 = 10.0 / 9.0;
 /// δ^(10/9) = δ·(δ·z⁸) with z = δ^(−1/9). z starts from the exponent-bit
 /// estimate bits(z) ≈ bits(1) − (bits(δ) − bits(1))/9 − bias (a log-linear
 /// approximation; the bias centres its error, |ε| ≤ 0.27 instead of 0.81),
-/// then three steps of the third-order series
-/// z ← z·(1 + ε/9 + 5ε²/81 + 95ε³/2187), ε = 1 − δ·z⁹, which is the binomial
-/// series of (1 − ε)^(−1/9): |ε| goes 0.27 → ~2e-3 → ~1e-10 → round-off.
-/// No division, no libm call; `benches/model.rs` measures it against `powf`
-/// and δ·cbrt(cbrt δ). Subnormal, infinite and NaN inputs fall back to `powf`.
+/// then two steps of the fifth-order series z ← z·S(ε), ε = 1 − δ·z⁹,
+/// S(ε) = 1 + ε/9 + 5ε²/81 + 95ε³/2187 + 665ε⁴/19683 + 4921ε⁵/177147, the
+/// binomial series of (1 − ε)^(−1/9): its remainder (~0.024·ε⁶) takes |ε|
+/// from 0.27 to ~1e-4 and then to round-off. S is evaluated by Estrin's
+/// scheme and δ·z⁹ as (δ·z)·z⁸, which keeps the chain of dependent
+/// operations short: the roller loop is bound by that latency, not by the
+/// count of operations. No division, no libm call; `benches/model.rs`
+/// measures it against `powf` and δ·cbrt(cbrt δ). Subnormal, infinite and
+/// NaN inputs fall back to `powf`.
 ///
 /// # References
 /// - J. F. Blinn, "Floating-point tricks", IEEE Computer Graphics and
 ///   Applications 17(4), 1997 (the exponent-bit estimate of a power).
+/// - G. Estrin, "Organization of computer systems: the fixed plus variable
+///   structure computer", Proc. Western Joint Computer Conference, 1960.
 #[inline(always)]
 pub fn pow_10_9(delta: f64) -> f64 {
     if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&delta) {
         return delta.powf(HERTZ_EXPONENT);
     }
-    const ONE_BITS: i64 = 0x3FF0_0000_0000_0000;
-    // 0.06 of one binade (2^52 mantissa units): the bias that minimised the
-    // largest |ε| of the estimate in a scan of δ over 1e-300…1e300.
-    const BIAS_BITS: i64 = 270_215_977_642_230;
-    let bits = delta.to_bits() as i64;
-    let mut z = f64::from_bits((ONE_BITS - (bits - ONE_BITS) / 9 - BIAS_BITS) as u64);
-    // Binomial coefficients of (1 − ε)^(−1/9) up to ε³.
-    const C1: f64 = 1.0 / 9.0;
-    const C2: f64 = 5.0 / 81.0;
-    const C3: f64 = 95.0 / 2187.0;
-    for _ in 0..3 {
+    pow_10_9_normal(delta)
+}
+
+/// Binomial coefficients of (1 − ε)^(−1/9), ε¹ to ε⁵ (see [`pow_10_9`]).
+pub(crate) const SERIES: [f64; 5] = [
+    1.0 / 9.0,
+    5.0 / 81.0,
+    95.0 / 2187.0,
+    665.0 / 19683.0,
+    4921.0 / 177147.0,
+];
+/// Series steps after the exponent-bit estimate (see [`pow_10_9`]).
+pub(crate) const SERIES_STEPS: usize = 2;
+/// bits(1.0) >> [`ESTIMATE_LOW_BITS`], as f64.
+pub(crate) const ESTIMATE_ONE_HI: f64 = (0x3FF0_0000_0000_0000_u64 >> ESTIMATE_LOW_BITS) as f64;
+/// 0.06 of one binade (2^52 mantissa units) >> [`ESTIMATE_LOW_BITS`]: the
+/// bias that minimised the largest |ε| of the estimate in a scan of δ over
+/// 1e-300…1e300.
+pub(crate) const ESTIMATE_BIAS_HI: f64 = (270_215_977_642_230_u64 >> ESTIMATE_LOW_BITS) as f64;
+/// Mantissa bits the estimate ignores.
+pub(crate) const ESTIMATE_LOW_BITS: u32 = 20;
+/// 2⁵², and its bit pattern: the "magic number" of exact small-integer
+/// conversions.
+pub(crate) const TWO_52: f64 = 4_503_599_627_370_496.0;
+pub(crate) const TWO_52_BITS: u64 = 0x4330_0000_0000_0000;
+
+/// [`pow_10_9`] for a positive normal finite δ, with no branch, so that the
+/// roller loop can evaluate it for several rollers at once in SIMD lanes.
+///
+/// The exponent-bit estimate needs bits(δ)/9. An integer division of 64-bit
+/// lanes has no SIMD instruction, so it is done in f64 on the top 44 bits:
+/// they convert exactly through the 2⁵² "magic number" (OR into the mantissa
+/// of 2⁵², subtract 2⁵²), and adding 2⁵² back rounds the quotient to an
+/// integer in the same way. Dropping the low 20 of 52 mantissa bits moves the
+/// starting guess by < 2⁻³² relative, nothing next to its ±0.27.
+#[inline(always)]
+pub(crate) fn pow_10_9_normal(delta: f64) -> f64 {
+    let hi = f64::from_bits((delta.to_bits() >> ESTIMATE_LOW_BITS) | TWO_52_BITS) - TWO_52;
+    let z_hi = ESTIMATE_ONE_HI - (hi - ESTIMATE_ONE_HI) * (1.0 / 9.0) - ESTIMATE_BIAS_HI;
+    let z_bits = ((z_hi + TWO_52).to_bits() - TWO_52_BITS) << ESTIMATE_LOW_BITS;
+    let mut z = f64::from_bits(z_bits);
+    let [c1, c2, c3, c4, c5] = SERIES;
+    for _ in 0..SERIES_STEPS {
+        let dz = delta * z;
         let z2 = z * z;
         let z4 = z2 * z2;
         let z8 = z4 * z4;
-        let eps = 1.0 - delta * (z8 * z);
-        z *= 1.0 + eps * (C1 + eps * (C2 + eps * C3));
+        let eps = 1.0 - dz * z8;
+        let e2 = eps * eps;
+        let e4 = e2 * e2;
+        // z + z·(S − 1) rather than z·S: the correction is small, so the
+        // last rounding is that of z itself (δ = 1 gives exactly 1).
+        let s_minus_1 = (c1 * eps + e2 * (c2 + c3 * eps)) + e4 * (c4 + c5 * eps);
+        z += z * s_minus_1;
     }
     let z2 = z * z;
     let z4 = z2 * z2;
+    // Not (δ·δ)·z⁸: δ² overflows for δ > 1e154.
     delta * (delta * (z4 * z4))
 }
 
@@ -57,41 +103,6 @@ pub fn pow_10_9_powf(delta: f64) -> f64 {
 #[inline]
 pub fn pow_10_9_cbrt(delta: f64) -> f64 {
     delta * delta.cbrt().cbrt()
-}
-
-/// Per-roller constants of a roller set: cos and sin of the pitch offsets
-/// 2π(i − 1)/N0 (Eq. 5), in fixed-size arrays so the sum allocates nothing.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct RollerSet {
-    pub count: usize,
-    pub offset_cos: [f64; MAX_ROLLERS],
-    pub offset_sin: [f64; MAX_ROLLERS],
-}
-
-impl RollerSet {
-    /// `count` ≤ [`MAX_ROLLERS`] (checked by parameter validation).
-    pub fn new(count: usize) -> Self {
-        let mut offset_cos = [0.0; MAX_ROLLERS];
-        let mut offset_sin = [0.0; MAX_ROLLERS];
-        for i in 0..count {
-            let (s, c) = (std::f64::consts::TAU * i as f64 / count as f64).sin_cos();
-            offset_cos[i] = c;
-            offset_sin[i] = s;
-        }
-        Self {
-            count,
-            offset_cos,
-            offset_sin,
-        }
-    }
-
-    /// cos θ_i, sin θ_i of roller `i` (0-based) when roller 1 is at the angle
-    /// whose cosine and sine are `cos_set`, `sin_set`.
-    #[inline(always)]
-    pub fn direction(&self, i: usize, cos_set: f64, sin_set: f64) -> (f64, f64) {
-        let (oc, os) = (self.offset_cos[i], self.offset_sin[i]);
-        (cos_set * oc - sin_set * os, sin_set * oc + cos_set * os)
-    }
 }
 
 /// What reduces the approach of one bearing's rollers besides the clearance
@@ -126,78 +137,33 @@ pub(crate) fn bearing_force(
     set: &RollerSet,
     law: &ContactLaw,
     rule: &DepthRule,
-    (cos_set, sin_set): (f64, f64),
-    (dx, dy): (f64, f64),
+    direction: (f64, f64),
+    approach_m: (f64, f64),
 ) -> (f64, f64) {
-    match *rule {
-        DepthRule::Healthy => sum::<false>(
-            set,
-            law,
-            (cos_set, sin_set),
-            (dx, dy),
-            (0.0, 0.0, 2.0, 0.0),
-            0.0,
-        ),
+    let (race, first_roller_depth_m) = match *rule {
+        DepthRule::Healthy => (None, 0.0),
         DepthRule::Race {
             cos_centre,
             sin_centre,
             geometry,
-        } => sum::<true>(
-            set,
-            law,
-            (cos_set, sin_set),
-            (dx, dy),
-            (
+        } => (
+            Some(RaceFault {
                 cos_centre,
                 sin_centre,
-                geometry.cos_half_arc,
-                geometry.depth_m,
-            ),
+                cos_half_arc: geometry.cos_half_arc,
+                depth_m: geometry.depth_m,
+            }),
             0.0,
         ),
-        DepthRule::FirstRoller { depth_m } => sum::<false>(
-            set,
-            law,
-            (cos_set, sin_set),
-            (dx, dy),
-            (0.0, 0.0, 2.0, 0.0),
-            depth_m,
-        ),
-    }
-}
-
-/// The roller loop, specialised on whether a race fault is tested.
-#[inline(always)]
-fn sum<const RACE_FAULT: bool>(
-    set: &RollerSet,
-    law: &ContactLaw,
-    (cos_set, sin_set): (f64, f64),
-    (dx, dy): (f64, f64),
-    (fc, fs, threshold, depth): (f64, f64, f64, f64),
-    first_roller_depth_m: f64,
-) -> (f64, f64) {
-    let n = set.count.min(MAX_ROLLERS);
-    let oc = &set.offset_cos[..n];
-    let os = &set.offset_sin[..n];
-    let mut fx = 0.0;
-    let mut fy = 0.0;
-    for i in 0..n {
-        let c = cos_set * oc[i] - sin_set * os[i];
-        let s = sin_set * oc[i] + cos_set * os[i];
-        let mut delta = dx * c + dy * s - law.clearance_m;
-        if RACE_FAULT && c * fc + s * fs > threshold {
-            delta -= depth;
-        }
-        if i == 0 {
-            delta -= first_roller_depth_m;
-        }
-        if delta > 0.0 {
-            let p = law.stiffness_n_per_m_10_9 * pow_10_9(delta);
-            fx += p * c;
-            fy += p * s;
-        }
-    }
-    (fx, fy)
+        DepthRule::FirstRoller { depth_m } => (None, depth_m),
+    };
+    set.force(&RollerLoad {
+        law: *law,
+        direction,
+        approach_m,
+        race,
+        first_roller_depth_m,
+    })
 }
 
 #[cfg(test)]
@@ -249,16 +215,5 @@ mod tests {
         assert_eq!(pow_10_9(sub), sub.powf(HERTZ_EXPONENT));
         assert!(pow_10_9(f64::NAN).is_nan());
         assert_eq!(pow_10_9(f64::INFINITY), f64::INFINITY);
-    }
-
-    #[test]
-    fn roller_directions_are_unit_and_evenly_spaced() {
-        let set = RollerSet::new(17);
-        let (s, c) = 0.3f64.sin_cos();
-        for i in 0..17 {
-            let (ci, si) = set.direction(i, c, s);
-            let theta = 0.3 + std::f64::consts::TAU * i as f64 / 17.0;
-            assert!((ci - theta.cos()).abs() < 1e-15 && (si - theta.sin()).abs() < 1e-15);
-        }
     }
 }

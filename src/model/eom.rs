@@ -4,8 +4,9 @@
 use crate::solver::OdeSystem;
 use crate::speed::{ShaftState, SpeedProfile};
 
-use super::contact::{bearing_force, ContactLaw, DepthRule, RollerSet};
+use super::contact::{bearing_force, ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
+use super::roller_loop::RollerSet;
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
 use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant, STATE_LEN};
 

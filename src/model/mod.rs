@@ -27,6 +27,7 @@ mod modes;
 mod outputs;
 mod params;
 mod preset;
+mod roller_loop;
 mod state;
 mod variant;
 
