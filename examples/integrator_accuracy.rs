@@ -74,7 +74,7 @@ fn main() {
         "RK4 h = 1/512000 s: {t_rk4:.3} s, {n_rk4} rhs evaluations, rel. RMS error {:.3e}",
         rel_rms(&rk4, &reference)
     );
-    for rtol in [1e-4, 1e-6, 1e-8] {
+    for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-8] {
         let (dp, t_dp, n_dp) = run(&with(Method::dormand_prince(rtol, 1e-12)));
         println!(
             "Dormand-Prince rtol {rtol:e}: {t_dp:.3} s, {n_dp} rhs evaluations, rel. RMS error {:.3e}",

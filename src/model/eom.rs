@@ -7,6 +7,7 @@ use crate::speed::{ShaftState, SpeedProfile};
 use super::contact::{bearing_force, ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
 use super::roller_loop::RollerSet;
+use super::trig::sin_cos;
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
 use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant, STATE_LEN};
 
@@ -184,7 +185,7 @@ impl BearingModel {
     /// (cos, sin) of roller 1's angle γ = k·φ.
     #[inline(always)]
     pub(crate) fn roller_set_direction(&self, shaft: &ShaftState) -> (f64, f64) {
-        let (s, c) = (self.roller_ratio * shaft.angle_rad).sin_cos();
+        let (s, c) = sin_cos(self.roller_ratio * shaft.angle_rad);
         (c, s)
     }
 
@@ -235,7 +236,7 @@ impl BearingModel {
                 cos_phase0,
                 sin_phase0,
             } => {
-                let (s_spin, c_spin) = (self.spin_ratio * shaft.angle_rad).sin_cos();
+                let (s_spin, c_spin) = sin_cos(self.spin_ratio * shaft.angle_rad);
                 let s = s_spin * cos_phase0 + c_spin * sin_phase0;
                 roller_depth(s, &g)
             }
@@ -246,7 +247,7 @@ impl BearingModel {
     #[inline(always)]
     pub(crate) fn shaft_trig(&self, shaft: &ShaftState) -> (f64, f64) {
         if self.needs_shaft_trig {
-            let (s, c) = shaft.angle_rad.sin_cos();
+            let (s, c) = sin_cos(shaft.angle_rad);
             (c, s)
         } else {
             (0.0, 0.0)
@@ -263,7 +264,7 @@ impl BearingModel {
         let w = shaft.speed_rad_s;
         match self.rules.unbalance {
             Unbalance::PaperPhase => {
-                let (s, c) = (w * t_s).sin_cos();
+                let (s, c) = sin_cos(w * t_s);
                 (me * w * w * c, me * w * w * s)
             }
             Unbalance::ExactAngle => {
