@@ -33,7 +33,8 @@ const PIO2_3: f64 = 2.022_266_248_795_950_6e-21;
 /// |x| ≤ 1e5 (tested against `f64::sin_cos`).
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= MAX_REDUCED_RAD) {
+    // Written so that NaN takes the fallback too.
+    if x.is_nan() || x.abs() > MAX_REDUCED_RAD {
         return x.sin_cos();
     }
     // Nearest quadrant; |x·2/π| < 2²⁰, so the cast is exact and cheap.
@@ -111,8 +112,8 @@ mod tests {
             -0.0,
             1e-300,
             0.785,
-            1.5707963267948966,
-            3.141592653589793,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::PI,
             1e5,
         ] {
             let (s, c) = sin_cos(x);
