@@ -20,7 +20,7 @@ pub const MAX_ROLLERS: usize = 64;
 const MM: f64 = 1e-3;
 
 /// Inner and outer ring of each bearing (Tables 1–2).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RingParams {
     /// Inner ring mass m1, kg.
     pub inner_ring_mass_kg: f64,
@@ -43,7 +43,7 @@ pub struct RingParams {
 }
 
 /// The shaft reduced to its centre (Table 2, Eq. 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ShaftParams {
     /// Equivalent mass m_c, kg.
     pub shaft_mass_kg: f64,
@@ -56,7 +56,7 @@ pub struct ShaftParams {
 }
 
 /// The unit resonator on each outer ring (Table 3, Eq. 4).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ResonatorParams {
     /// m_b, kg.
     pub resonator_mass_kg: f64,
@@ -67,7 +67,7 @@ pub struct ResonatorParams {
 }
 
 /// Roller–race contact (Eqs. 6–8).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ContactParams {
     /// K_t of P = K_t·δ^(10/9), N/m^(10/9).
     pub contact_stiffness_n_per_m_10_9: f64,
@@ -79,7 +79,7 @@ pub struct ContactParams {
 }
 
 /// External loads (Table 1, Eq. 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct LoadParams {
     /// Axle load F on each bearing, N.
     pub axle_load_n: f64,
@@ -89,7 +89,7 @@ pub struct LoadParams {
 
 /// Everything the 12-DOF model needs besides the fault, the variant and the
 /// speed profile.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ModelParams {
     /// N0, d, D, α.
     pub geometry: Geometry,

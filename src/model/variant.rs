@@ -50,7 +50,7 @@ impl Variant {
 }
 
 /// The four independent choices that separate the variants.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub struct ModelRules {
     pub coupling: ShaftCoupling,
     pub load_path: LoadPath,
@@ -66,7 +66,8 @@ impl ModelRules {
 }
 
 /// How the shaft and the inner rings are coupled (Eqs. 1–3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum ShaftCoupling {
     /// As printed: the shaft feels K(x_c − x_r1) but Eqs. 2–3 hold only
     /// K1·x_r1, so the rings never feel the shaft.
@@ -77,7 +78,8 @@ pub enum ShaftCoupling {
 }
 
 /// Where the axle load F enters (Eqs. 2–3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum LoadPath {
     /// As printed: +F·cos(α + β) on each outer ring's y equation. The outer
     /// ring is grounded by K2, so the rollers carry only ~2 % of F.
@@ -89,7 +91,8 @@ pub enum LoadPath {
 }
 
 /// The shaft unbalance force of Eq. 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Unbalance {
     /// As printed, phase ω(t)·t: m e ω² (cos ωt, sin ωt); the y line's
     /// second cos is read as a typo for sin.
@@ -100,7 +103,8 @@ pub enum Unbalance {
 }
 
 /// How rollers and faults move (Eqs. 5, 11, 13–15).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum FaultKinematics {
     /// The paper's rules, with the exact angle: rollers at γ = k·φ with
     /// k = cage ratio (healthy, outer), ½(1 + d/D cos α) with the inner fault

@@ -116,8 +116,8 @@ impl Sidecar {
             simulation: spec.clone(),
             model: serde_json::json!({
                 "variant": spec.variant,
-                "rules": format!("{:?}", sim.model().rules()),
-                "params": format!("{:?}", sim.model().params()),
+                "rules": sim.model().rules(),
+                "params": sim.model().params(),
             }),
             truth: Truth {
                 fault: spec.fault,
