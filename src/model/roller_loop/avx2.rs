@@ -1,4 +1,5 @@
-//! The roller loop on AVX2: four rollers per 256-bit vector.
+//! The roller loop on AVX2: four rollers per 256-bit vector, two vectors
+//! per eight-lane chunk.
 //!
 //! Operation for operation the same as the portable loop in `mod.rs` and
 //! [`pow_10_9_normal`](crate::model::contact) (same order, no fused
@@ -6,7 +7,7 @@
 
 use std::arch::x86_64::*;
 
-use super::{lane_total, RaceFault, RollerLoad, RollerSet, LANES};
+use super::{quad_total, RaceFault, RollerLoad, RollerSet, LANES};
 use crate::model::contact::{
     ESTIMATE_BIAS_HI, ESTIMATE_LOW_BITS, ESTIMATE_ONE_HI, SERIES, SERIES_STEPS, TWO_52, TWO_52_BITS,
 };
@@ -36,44 +37,48 @@ pub(super) unsafe fn sum<const RACE_FAULT: bool>(
     let depth = _mm256_set1_pd(race.depth_m);
     let min_normal = _mm256_set1_pd(f64::MIN_POSITIVE);
     let one = _mm256_set1_pd(1.0);
-    let mut acc_x = _mm256_setzero_pd();
-    let mut acc_y = _mm256_setzero_pd();
+    // Lanes 0–3 and 4–7 of each eight-roller chunk, accumulated apart so
+    // that their sums match the eight lanes of the other paths.
+    let mut acc = [[_mm256_setzero_pd(); 2]; 2];
     let mut i = 0;
     while i + LANES <= set.padded {
-        // SAFETY (all four loads): i + LANES ≤ padded ≤ MAX_ROLLERS, the
-        // arrays' length.
-        let oc = _mm256_loadu_pd(set.offset_cos.as_ptr().add(i));
-        let os = _mm256_loadu_pd(set.offset_sin.as_ptr().add(i));
-        let gap = _mm256_loadu_pd(set.gap_m.as_ptr().add(i));
-        let first = _mm256_loadu_pd(set.first.as_ptr().add(i));
-        let c = _mm256_sub_pd(_mm256_mul_pd(cos_set, oc), _mm256_mul_pd(sin_set, os));
-        let s = _mm256_add_pd(_mm256_mul_pd(sin_set, oc), _mm256_mul_pd(cos_set, os));
-        let mut delta = _mm256_add_pd(_mm256_mul_pd(dx, c), _mm256_mul_pd(dy, s));
-        delta = _mm256_sub_pd(_mm256_sub_pd(delta, clearance), gap);
-        delta = _mm256_sub_pd(delta, _mm256_mul_pd(first, first_depth));
-        if RACE_FAULT {
-            let along = _mm256_add_pd(_mm256_mul_pd(c, fault_c), _mm256_mul_pd(s, fault_s));
-            let over = _mm256_cmp_pd::<_CMP_GT_OQ>(along, threshold);
-            delta = _mm256_sub_pd(delta, _mm256_and_pd(over, depth));
+        for (half, acc) in acc.iter_mut().enumerate() {
+            let j = i + 4 * half;
+            // SAFETY (all four loads): j + 4 ≤ padded ≤ MAX_ROLLERS, the
+            // arrays' length.
+            let oc = _mm256_loadu_pd(set.offset_cos.as_ptr().add(j));
+            let os = _mm256_loadu_pd(set.offset_sin.as_ptr().add(j));
+            let gap = _mm256_loadu_pd(set.gap_m.as_ptr().add(j));
+            let first = _mm256_loadu_pd(set.first.as_ptr().add(j));
+            let c = _mm256_sub_pd(_mm256_mul_pd(cos_set, oc), _mm256_mul_pd(sin_set, os));
+            let s = _mm256_add_pd(_mm256_mul_pd(sin_set, oc), _mm256_mul_pd(cos_set, os));
+            let mut delta = _mm256_add_pd(_mm256_mul_pd(dx, c), _mm256_mul_pd(dy, s));
+            delta = _mm256_sub_pd(_mm256_sub_pd(delta, clearance), gap);
+            delta = _mm256_sub_pd(delta, _mm256_mul_pd(first, first_depth));
+            if RACE_FAULT {
+                let along = _mm256_add_pd(_mm256_mul_pd(c, fault_c), _mm256_mul_pd(s, fault_s));
+                let over = _mm256_cmp_pd::<_CMP_GT_OQ>(along, threshold);
+                delta = _mm256_sub_pd(delta, _mm256_and_pd(over, depth));
+            }
+            let touching = _mm256_cmp_pd::<_CMP_GE_OQ>(delta, min_normal);
+            if _mm256_movemask_pd(touching) == 0 {
+                // No roller of these four touches (half the set lies outside
+                // the load zone): their ±0 contributions change no sum.
+                continue;
+            }
+            let safe = _mm256_blendv_pd(one, delta, touching);
+            let p = _mm256_and_pd(_mm256_mul_pd(stiffness, pow_10_9(safe)), touching);
+            acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(p, c));
+            acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(p, s));
         }
-        let touching = _mm256_cmp_pd::<_CMP_GE_OQ>(delta, min_normal);
         i += LANES;
-        if _mm256_movemask_pd(touching) == 0 {
-            // No roller of these four touches (half the set lies outside
-            // the load zone): their ±0 contributions change no sum.
-            continue;
-        }
-        let safe = _mm256_blendv_pd(one, delta, touching);
-        let p = _mm256_and_pd(_mm256_mul_pd(stiffness, pow_10_9(safe)), touching);
-        acc_x = _mm256_add_pd(acc_x, _mm256_mul_pd(p, c));
-        acc_y = _mm256_add_pd(acc_y, _mm256_mul_pd(p, s));
     }
-    let mut x = [0.0; LANES];
-    let mut y = [0.0; LANES];
-    // SAFETY: both arrays hold exactly one vector.
-    _mm256_storeu_pd(x.as_mut_ptr(), acc_x);
-    _mm256_storeu_pd(y.as_mut_ptr(), acc_y);
-    (lane_total(&x), lane_total(&y))
+    let mut qx = [0.0; 4];
+    let mut qy = [0.0; 4];
+    // SAFETY: each array holds exactly one vector.
+    _mm256_storeu_pd(qx.as_mut_ptr(), _mm256_add_pd(acc[0][0], acc[1][0]));
+    _mm256_storeu_pd(qy.as_mut_ptr(), _mm256_add_pd(acc[0][1], acc[1][1]));
+    (quad_total(&qx), quad_total(&qy))
 }
 
 /// `pow_10_9_normal` on four lanes.

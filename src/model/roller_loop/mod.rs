@@ -14,10 +14,14 @@ use super::MAX_ROLLERS;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2;
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 
-/// Rollers evaluated side by side: one AVX2 vector of four f64. (Eight,
-/// as two vectors, pads the paper's 17 rollers to 24 instead of 20.)
-pub(crate) const LANES: usize = 4;
+/// Rollers evaluated side by side: one AVX-512 vector of eight f64, or two
+/// AVX2 vectors of four. Every path accumulates lane l over rollers l,
+/// l + 8, … and adds the lanes in the same order ([`lane_total`]), which is
+/// what makes them agree bit for bit.
+pub(crate) const LANES: usize = 8;
 
 /// Extra gap given to the padding lanes, m: far beyond any deflection the
 /// solver's runaway bound allows, so a padding lane never touches.
@@ -31,14 +35,22 @@ pub(crate) enum InstructionSet {
     /// AVX2, detected at run time.
     #[cfg(target_arch = "x86_64")]
     Avx2,
+    /// AVX-512F, detected at run time.
+    #[cfg(target_arch = "x86_64")]
+    Avx512,
 }
 
 impl InstructionSet {
     /// The widest one this CPU supports.
     pub fn detect() -> Self {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            return Self::Avx2;
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                return Self::Avx512;
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                return Self::Avx2;
+            }
         }
         Self::Baseline
     }
@@ -135,6 +147,14 @@ impl RollerSet {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as above.
             (InstructionSet::Avx2, None) => unsafe { self.sum_avx2::<false>(load, NO_RACE) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
+            (InstructionSet::Avx512, Some(race)) => unsafe {
+                avx512::sum::<true>(self, load, race)
+            },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as above.
+            (InstructionSet::Avx512, None) => unsafe { avx512::sum::<false>(self, load, NO_RACE) },
             (InstructionSet::Baseline, Some(race)) => self.sum::<true>(load, race),
             (InstructionSet::Baseline, None) => self.sum::<false>(load, NO_RACE),
         }
@@ -199,11 +219,23 @@ pub(super) const NO_RACE: RaceFault = RaceFault {
     depth_m: 0.0,
 };
 
-/// Σ of the lanes by pairs, in a fixed order (the AVX2 path adds them the
-/// same way).
+/// Σ of the eight lanes in a fixed order: lanes l and l + 4 first (one
+/// vector add of two 4-lane halves on the SIMD paths), then by pairs.
 #[inline(always)]
 pub(super) fn lane_total(acc: &[f64; LANES]) -> f64 {
-    (acc[0] + acc[2]) + (acc[1] + acc[3])
+    let q = [
+        acc[0] + acc[4],
+        acc[1] + acc[5],
+        acc[2] + acc[6],
+        acc[3] + acc[7],
+    ];
+    quad_total(&q)
+}
+
+/// The last step of [`lane_total`], on the four half sums.
+#[inline(always)]
+pub(super) fn quad_total(q: &[f64; 4]) -> f64 {
+    (q[0] + q[2]) + (q[1] + q[3])
 }
 
 #[cfg(test)]
@@ -297,10 +329,29 @@ mod tests {
 
     #[test]
     fn every_code_path_gives_the_same_bits() {
-        let baseline = RollerSet::with_isa(17, InstructionSet::Baseline);
-        let best = RollerSet::new(17);
-        for load in loads() {
-            assert_eq!(baseline.force(&load), best.force(&load));
+        let mut paths = vec![InstructionSet::Baseline];
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                paths.push(InstructionSet::Avx2);
+            }
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                paths.push(InstructionSet::Avx512);
+            }
         }
+        for count in [3, 17, 64] {
+            let baseline = RollerSet::with_isa(count, InstructionSet::Baseline);
+            for &isa in &paths[1..] {
+                let set = RollerSet::with_isa(count, isa);
+                for load in loads() {
+                    assert_eq!(
+                        baseline.force(&load),
+                        set.force(&load),
+                        "{isa:?}, N0 = {count}"
+                    );
+                }
+            }
+        }
+        println!("code paths compared: {paths:?}");
     }
 }
