@@ -27,7 +27,7 @@ pub fn analytic_signal(x: &[f64], planner: &mut Planner) -> Vec<Complex<f64>> {
     for k in 1..positive_end {
         full[k] = half[k] * 2.0;
     }
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         full[n / 2] = half[n / 2];
     }
     planner.inverse(n).process(&mut full);

@@ -85,7 +85,7 @@ impl Planner {
     pub fn real_signal(&mut self, spectrum: &mut [Complex<f64>], n: usize) -> Vec<f64> {
         let ifft = self.inverse_real(n);
         spectrum[0].im = 0.0;
-        if n % 2 == 0 {
+        if n.is_multiple_of(2) {
             spectrum[n / 2].im = 0.0;
         }
         let mut output = ifft.make_output_vec();
@@ -108,7 +108,7 @@ mod tests {
             assert!(m >= n);
             let mut r = m;
             for p in [2, 3, 5] {
-                while r % p == 0 {
+                while r.is_multiple_of(p) {
                     r /= p;
                 }
             }

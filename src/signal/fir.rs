@@ -77,7 +77,7 @@ impl BandPass {
                 rule: format!("HI must be below the Nyquist frequency {nyquist_hz} Hz"),
             });
         }
-        if taps % 2 == 0 || taps < 3 {
+        if taps.is_multiple_of(2) || taps < 3 {
             return Err(AnalysisError::Band {
                 lo_hz,
                 hi_hz,
@@ -117,7 +117,7 @@ impl BandPass {
         // At most 2¹⁶ taps: a band that narrow (fs/6554) is no envelope band.
         let mut taps = ((TAPS_PER_RELATIVE_BANDWIDTH * fs_hz / width).ceil() as usize)
             .clamp(MIN_TAPS, 1 << 16);
-        if taps % 2 == 0 {
+        if taps.is_multiple_of(2) {
             taps += 1;
         }
         Self::with_taps(lo_hz, hi_hz, fs_hz, taps)
@@ -159,7 +159,7 @@ impl BandPass {
                 *s *= *hk;
             }
             spec[0].im = 0.0;
-            if n_fft % 2 == 0 {
+            if n_fft.is_multiple_of(2) {
                 spec[n_fft / 2].im = 0.0;
             }
             inv.process(&mut spec, &mut out_frame)
