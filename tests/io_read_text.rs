@@ -191,3 +191,26 @@ fn csv_sink_round_trips_through_the_reader() {
     assert_eq!(r.samples, expected);
     assert!((r.fs_hz - fs_hz).abs() / fs_hz < 1e-12, "{}", r.fs_hz);
 }
+
+/// IMS snapshots are tab-separated text named by a time stamp
+/// (`2003.10.22.12.06.24`): an unknown extension falls back to the content.
+#[test]
+fn unknown_extension_is_recognised_by_content() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = write(
+        dir.path(),
+        "2003.10.22.12.06.24",
+        "0.1\t-0.2\n0.3\t0.4\n-0.5\t0.6\n",
+    );
+    let r = read_recording(&p, &opts(Some("1"), None, Some(20_000.0))).unwrap();
+    assert_eq!(r.samples, [-0.2, 0.4, 0.6]);
+    assert_eq!(r.fs_hz, 20_000.0);
+
+    // Bytes that are neither WAV, MAT nor text stay an unknown format.
+    let bin = dir.path().join("blob.bin");
+    std::fs::write(&bin, [0u8, 159, 146, 150, 1, 2, 3]).unwrap();
+    let err = read_recording(&bin, &ReadOptions::default()).unwrap_err();
+    assert!(matches!(err, RecordingError::UnknownFormat { .. }), "{err}");
+    let msg = check_message(&err, &bin);
+    assert!(msg.contains(".bin"), "{msg}");
+}

@@ -18,7 +18,7 @@ pub enum RecordingError {
     },
     /// The extension names no format this reader knows.
     #[error(
-        "{path}: unknown recording format `{extension}`: expected .wav, .csv, .txt, .tsv or .mat"
+        "{path}: unknown recording format `{extension}`: expected .wav, .csv, .txt, .tsv or .mat, or a file that starts like one (RIFF/WAVE or MATLAB 5.0 header, or plain text)"
     )]
     UnknownFormat { path: PathBuf, extension: String },
     /// An option that means nothing for this format was given.

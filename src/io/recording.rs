@@ -93,7 +93,9 @@ fn format_of(path: &Path) -> Result<Format, RecordingError> {
         "wav" => Ok(Format::Wav),
         "csv" | "txt" | "tsv" => Ok(Format::Text),
         "mat" => Ok(Format::Mat),
-        _ => Err(RecordingError::UnknownFormat {
+        // No extension we know (IMS snapshots are named by their time
+        // stamp, `2003.10.22.12.06.24`): look at the first bytes.
+        _ => sniff(path).ok_or_else(|| RecordingError::UnknownFormat {
             path: path.to_path_buf(),
             extension: if ext.is_empty() {
                 "(none)".into()
@@ -104,8 +106,36 @@ fn format_of(path: &Path) -> Result<Format, RecordingError> {
     }
 }
 
+/// Bytes looked at to recognise a file without a known extension.
+const SNIFF_BYTES: usize = 512;
+
+/// The format a file's first bytes show: the RIFF/WAVE magic, the text
+/// header every MATLAB level-5 file starts with, or plain text (printable
+/// ASCII and whitespace only). `None` if unreadable or none of these.
+fn sniff(path: &Path) -> Option<Format> {
+    use std::io::Read;
+    let mut head = Vec::with_capacity(SNIFF_BYTES);
+    std::fs::File::open(path)
+        .ok()?
+        .take(SNIFF_BYTES as u64)
+        .read_to_end(&mut head)
+        .ok()?;
+    if head.len() >= 12 && &head[..4] == b"RIFF" && &head[8..12] == b"WAVE" {
+        return Some(Format::Wav);
+    }
+    if head.starts_with(b"MATLAB 5.0 MAT-file") {
+        return Some(Format::Mat);
+    }
+    let text = !head.is_empty()
+        && head
+            .iter()
+            .all(|&b| b.is_ascii_graphic() || b.is_ascii_whitespace());
+    text.then_some(Format::Text)
+}
+
 /// Read one channel of the recording at `path`; the format follows the
-/// extension (`.wav`; `.csv`, `.txt`, `.tsv`; `.mat`, case-insensitive).
+/// extension (`.wav`; `.csv`, `.txt`, `.tsv`; `.mat`, case-insensitive), or,
+/// for any other name, the file's first bytes (WAV or MAT magic, else text).
 ///
 /// - WAV: integer PCM is scaled by 2^-(bits-1) to ±1, float32 is taken as
 ///   is; the rate comes from the header. Only the chosen channel is kept
