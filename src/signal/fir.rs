@@ -54,6 +54,50 @@ fn sinc(x: f64) -> f64 {
     }
 }
 
+/// Whether [`windowed`] also designs the Hilbert quadrature.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Quadrature {
+    Skip,
+    Design,
+}
+
+/// The unscaled window-method taps of the band (L, R) over Nyquist:
+/// w[m]·(sin πRm − sin πLm)/(πm), and, if asked, their Hilbert transform
+/// w[m]·(cos πLm − cos πRm)/(πm) (0 at m = 0; Oppenheim & Schafer
+/// Sec. 12.4), with the same Hamming window w.
+fn windowed(left: f64, right: f64, taps: usize, q: Quadrature) -> (Vec<f64>, Vec<f64>) {
+    let centre = 0.5 * (taps as f64 - 1.0);
+    let mut quadrature = Vec::new();
+    let h = (0..taps)
+        .map(|n| {
+            let m = n as f64 - centre;
+            let hamming =
+                0.54 - 0.46 * (std::f64::consts::TAU * n as f64 / (taps as f64 - 1.0)).cos();
+            if q == Quadrature::Design {
+                let pm = std::f64::consts::PI * m;
+                let ideal_q = if m == 0.0 {
+                    0.0
+                } else {
+                    ((left * pm).cos() - (right * pm).cos()) / pm
+                };
+                quadrature.push(ideal_q * hamming);
+            }
+            (right * sinc(right * m) - left * sinc(left * m)) * hamming
+        })
+        .collect();
+    (h, quadrature)
+}
+
+/// Gain of the in-phase taps at the pass band's centre frequency.
+fn centre_gain(h: &[f64], left: f64, right: f64) -> f64 {
+    let centre = 0.5 * (h.len() as f64 - 1.0);
+    let f_mid = 0.5 * (left + right);
+    h.iter()
+        .enumerate()
+        .map(|(n, &v)| v * (std::f64::consts::PI * (n as f64 - centre) * f_mid).cos())
+        .sum()
+}
+
 impl BandPass {
     /// Designs the filter with an explicit odd number of taps.
     pub fn with_taps(
@@ -85,23 +129,8 @@ impl BandPass {
             });
         }
         let (left, right) = (lo_hz / nyquist_hz, hi_hz / nyquist_hz);
-        let centre = 0.5 * (taps as f64 - 1.0);
-        let mut h: Vec<f64> = (0..taps)
-            .map(|n| {
-                let m = n as f64 - centre;
-                let ideal = right * sinc(right * m) - left * sinc(left * m);
-                let hamming =
-                    0.54 - 0.46 * (std::f64::consts::TAU * n as f64 / (taps as f64 - 1.0)).cos();
-                ideal * hamming
-            })
-            .collect();
-        // Unit gain at the pass band's centre frequency.
-        let f_mid = 0.5 * (left + right);
-        let gain: f64 = h
-            .iter()
-            .enumerate()
-            .map(|(n, &v)| v * (std::f64::consts::PI * (n as f64 - centre) * f_mid).cos())
-            .sum();
+        let (mut h, _) = windowed(left, right, taps, Quadrature::Skip);
+        let gain = centre_gain(&h, left, right);
         h.iter_mut().for_each(|v| *v /= gain);
         Ok(Self {
             lo_hz,
@@ -176,6 +205,18 @@ impl BandPass {
     }
 
     /// Gain |H(f)| at `f_hz` for a sampling rate `fs_hz`.
+    /// The Hilbert quadrature of [`Self::taps`] at sampling rate `fs_hz`,
+    /// scaled alike: filtering with `taps + j·quadrature` gives the analytic
+    /// band signal (`band_envelope.rs`).
+    pub fn quadrature_taps(&self, fs_hz: f64) -> Vec<f64> {
+        let nyquist_hz = 0.5 * fs_hz;
+        let (left, right) = (self.lo_hz / nyquist_hz, self.hi_hz / nyquist_hz);
+        let (h, mut q) = windowed(left, right, self.taps.len(), Quadrature::Design);
+        let gain = centre_gain(&h, left, right);
+        q.iter_mut().for_each(|v| *v /= gain);
+        q
+    }
+
     pub fn gain(&self, f_hz: f64, fs_hz: f64) -> f64 {
         let w = std::f64::consts::TAU * f_hz / fs_hz;
         let s: Complex<f64> = self

@@ -15,6 +15,7 @@
 pub mod analytic;
 pub mod angle;
 pub mod angle_time;
+pub mod band_envelope;
 mod error;
 pub mod fft;
 pub mod fir;

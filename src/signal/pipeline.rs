@@ -4,9 +4,9 @@ use crate::bearing::CharacteristicOrders;
 use crate::diagnosis::{diagnose, find_harmonics, Diagnosis, Evidence, FaultFinding, FaultKind};
 use crate::speed::SpeedProfile;
 
-use super::analytic::squared_envelope;
 use super::angle::{resample_to_angle, AngleTrack};
 use super::angle_time::{angle_time, AngleTimeParams, OrderFrequencyMap};
+use super::band_envelope::{band_envelope, BandEnvelope};
 use super::fft::{smooth_len, Planner};
 use super::fir::BandPass;
 use super::kurtogram::{fast_kurtogram, KurtogramLimits};
@@ -264,18 +264,12 @@ pub fn analyze(
         }
     };
     let bandpass = BandPass::new(band_hz.0, band_hz.1, fs_hz)?;
-    let filtered = bandpass.apply(samples, &mut planner);
-    let band_rms = {
-        let (s, c) = track.kept.iter().fold((0.0, 0usize), |(s, c), &(a, b)| {
-            (
-                s + filtered[a..b].iter().map(|v| v * v).sum::<f64>(),
-                c + b - a,
-            )
-        });
-        (s / c.max(1) as f64).sqrt()
-    };
-    let se = squared_envelope(&filtered, &mut planner);
-    drop(filtered);
+    // The band's squared envelope straight from the filter and its Hilbert
+    // quadrature, streamed (`band_envelope.rs`): no record-length FFT.
+    let BandEnvelope {
+        squared_envelope: se,
+        band_rms,
+    } = band_envelope(&bandpass, fs_hz, samples, &track.kept, &mut planner);
     let kurt_window = (opts.normalisation_revs * fs_hz / f_min).round() as usize;
     let evidence = Evidence {
         impulsiveness: impulsiveness(&se, &track, kurt_window),

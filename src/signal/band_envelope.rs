@@ -1,0 +1,163 @@
+//! The squared envelope of a band, streamed: the band-pass filter and its
+//! Hilbert quadrature applied together, block by block.
+//!
+//! The windowed band-pass of [`BandPass`] is, per tap, w[m]·(sin πRm −
+//! sin πLm)/(πm) (R, L the band edges over Nyquist). Its Hilbert transform is
+//! w[m]·(cos πLm − cos πRm)/(πm) (0 at m = 0), so filtering with both gives
+//! the analytic band signal y + jŷ directly, and |y + jŷ|² is the squared
+//! envelope. This is the FFT-Hilbert envelope of the band-passed record up
+//! to the window's leakage into negative frequencies (below the Hamming
+//! window's −43 dB sidelobe; it lands at twice the band frequency, far above
+//! the envelope band that the next low-pass keeps), without a record-length
+//! complex FFT: memory is the output and two blocks, not ~5 record-length
+//! buffers (a 7.5 s record at 512 kHz analysed in ~390 MB before).
+//!
+//! # References
+//! - A. V. Oppenheim, R. W. Schafer, *Discrete-Time Signal Processing*,
+//!   3rd ed., Sec. 12.4 (Hilbert transform relations, the discrete Hilbert
+//!   transformer).
+
+use super::fft::{smooth_len, Planner};
+use super::fir::BandPass;
+
+/// Block length over filter length for the overlap-save blocks (as
+/// [`BandPass::apply`]).
+const BLOCK_TAPS_FACTOR: usize = 8;
+/// Shortest block, samples.
+const MIN_BLOCK: usize = 4096;
+
+/// A band's squared envelope and level.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandEnvelope {
+    /// |y + jŷ|² at every sample, (input unit)².
+    pub squared_envelope: Vec<f64>,
+    /// RMS of the band-passed signal y over the `kept` spans, input unit.
+    pub band_rms: f64,
+}
+
+/// The squared envelope of `x` in `band`, and the band RMS over `kept`
+/// (sorted, disjoint sample ranges).
+pub fn band_envelope(
+    band: &BandPass,
+    fs_hz: f64,
+    x: &[f64],
+    kept: &[(usize, usize)],
+    planner: &mut Planner,
+) -> BandEnvelope {
+    let l = band.taps.len();
+    let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
+    let hop = n_fft - (l - 1);
+    let h = planner.real_spectrum(&band.taps, n_fft);
+    let hq = planner.real_spectrum(&band.quadrature_taps(fs_hz), n_fft);
+    let fwd = planner.forward_real(n_fft);
+    let inv = planner.inverse_real(n_fft);
+    let mut frame = fwd.make_input_vec();
+    let mut spec = fwd.make_output_vec();
+    let mut spec_i = fwd.make_output_vec();
+    let mut spec_q = fwd.make_output_vec();
+    let mut out_i = inv.make_output_vec();
+    let mut out_q = inv.make_output_vec();
+    let delay = (l - 1) / 2;
+    let scale = 1.0 / n_fft as f64;
+    let mut se = vec![0.0; x.len()];
+    let (mut power, mut count) = (0.0, 0usize);
+    let mut span = 0;
+    let total = x.len() + delay;
+    let mut m0 = 0usize;
+    while m0 < total {
+        for (i, v) in frame.iter_mut().enumerate() {
+            let idx = m0 as isize - (l as isize - 1) + i as isize;
+            *v = if idx >= 0 && (idx as usize) < x.len() {
+                x[idx as usize]
+            } else {
+                0.0
+            };
+        }
+        fwd.process(&mut frame, &mut spec)
+            .expect("buffer lengths come from the plan");
+        for k in 0..spec.len() {
+            spec_i[k] = spec[k] * h[k];
+            spec_q[k] = spec[k] * hq[k];
+        }
+        for s in [&mut spec_i, &mut spec_q] {
+            s[0].im = 0.0;
+            if n_fft.is_multiple_of(2) {
+                s[n_fft / 2].im = 0.0;
+            }
+        }
+        inv.process(&mut spec_i, &mut out_i)
+            .expect("buffer lengths come from the plan");
+        inv.process(&mut spec_q, &mut out_q)
+            .expect("buffer lengths come from the plan");
+        for j in 0..hop {
+            let m = m0 + j;
+            if m < delay || m - delay >= x.len() {
+                continue;
+            }
+            let n = m - delay;
+            let (yi, yq) = (out_i[l - 1 + j] * scale, out_q[l - 1 + j] * scale);
+            se[n] = yi * yi + yq * yq;
+            while span < kept.len() && kept[span].1 <= n {
+                span += 1;
+            }
+            if span < kept.len() && kept[span].0 <= n {
+                power += yi * yi;
+                count += 1;
+            }
+        }
+        m0 += hop;
+    }
+    BandEnvelope {
+        squared_envelope: se,
+        band_rms: (power / count.max(1) as f64).sqrt(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::signal::analytic::squared_envelope;
+
+    /// Agreement with the record-length FFT-Hilbert envelope of the
+    /// band-passed record, away from the ends (where the FFT method wraps
+    /// around): the only difference is the window's negative-frequency
+    /// leakage, < −43 dB in amplitude, relative to the envelope peak.
+    const LEAKAGE_REL_TOL: f64 = 1e-2;
+
+    #[test]
+    fn matches_the_fft_hilbert_envelope_of_the_filtered_signal() {
+        let fs = 48_000.0;
+        let n = 40_000;
+        // A 6 kHz carrier, 60 % modulated at 37 Hz, plus an out-of-band tone.
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = i as f64 / fs;
+                (1.0 + 0.6 * (std::f64::consts::TAU * 37.0 * t).cos())
+                    * (std::f64::consts::TAU * 6_000.0 * t).cos()
+                    + 0.8 * (std::f64::consts::TAU * 1_000.0 * t).sin()
+            })
+            .collect();
+        let band = BandPass::new(4_500.0, 7_500.0, fs).unwrap();
+        let mut planner = Planner::new();
+        let env = band_envelope(&band, fs, &x, &[(0, n)], &mut planner);
+        let filtered = band.apply(&x, &mut planner);
+        let reference = squared_envelope(&filtered, &mut planner);
+        let peak = reference.iter().cloned().fold(0.0, f64::max);
+        let margin = 4 * band.taps.len();
+        for i in margin..n - margin {
+            let d = (env.squared_envelope[i] - reference[i]).abs() / peak;
+            assert!(d < LEAKAGE_REL_TOL, "sample {i}: {d:e}");
+        }
+        let rms = (filtered.iter().map(|v| v * v).sum::<f64>() / n as f64).sqrt();
+        assert!((env.band_rms - rms).abs() < 1e-12 * rms.max(1.0));
+        // And the known envelope itself, (1 + 0.6 cos)², within the leakage.
+        for i in (margin..n - margin).step_by(97) {
+            let t = i as f64 / fs;
+            let truth = (1.0 + 0.6 * (std::f64::consts::TAU * 37.0 * t).cos()).powi(2);
+            assert!(
+                (env.squared_envelope[i] - truth).abs() < 0.05 * 2.56,
+                "sample {i}"
+            );
+        }
+    }
+}
