@@ -144,9 +144,14 @@ mod tests {
         let reference = squared_envelope(&filtered, &mut planner);
         let peak = reference.iter().cloned().fold(0.0, f64::max);
         let margin = 4 * band.taps.len();
-        for i in margin..n - margin {
-            let d = (env.squared_envelope[i] - reference[i]).abs() / peak;
-            assert!(d < LEAKAGE_REL_TOL, "sample {i}: {d:e}");
+        let inner = margin..n - margin;
+        for (i, (e, r)) in env.squared_envelope[inner.clone()]
+            .iter()
+            .zip(&reference[inner])
+            .enumerate()
+        {
+            let d = (e - r).abs() / peak;
+            assert!(d < LEAKAGE_REL_TOL, "sample {}: {d:e}", i + margin);
         }
         let rms = (filtered.iter().map(|v| v * v).sum::<f64>() / n as f64).sqrt();
         assert!((env.band_rms - rms).abs() < 1e-12 * rms.max(1.0));
