@@ -110,11 +110,18 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Searches harmonics k = 1..=`opts.harmonics` of `theory_order`.
 ///
-/// k = 1 is searched within ±max(`min_search_bins` bins, `slip_fraction`)
-/// of theory. Once it is significant, the higher harmonics are searched
-/// around k × the located fundamental within ±`min_search_bins` bins: slip
-/// shifts all harmonics of a fault by the same fraction, so a fundamental
-/// found 1.3 % low puts its second harmonic 1.3 % low too.
+/// First the family's main lines ([`FaultKind::main_harmonics`]: k = 1,
+/// for a roller also k = 2) are each searched within ±max(`min_search_bins`
+/// bins, `slip_fraction`) of theory. The strongest of them that is
+/// significant (and not a shaft line) is the anchor: slip shifts all
+/// harmonics of a fault by the same fraction, so a line found 1.3 % low
+/// puts the others 1.3 % low too, and every other harmonic is then searched
+/// within ±`min_search_bins` bins of k/k_anchor × the anchor. Anchoring on
+/// the strongest main line, not on k = 1 alone, matters for a roller
+/// defect striking both races: its 1×BSF is absent, and the largest peak
+/// in the wide 1× window is then a weak sideband (2×BSF − 7×FTF = 2.8163
+/// on the CRH bearing, 1.7 % below BSF) that would drag the 2× window
+/// off the real 2×BSF line.
 pub fn find_harmonics(
     spectrum: &OrderSpectrum,
     kind: FaultKind,
@@ -122,84 +129,118 @@ pub fn find_harmonics(
     opts: &DiagnosisOptions,
 ) -> FaultFinding {
     let res = spectrum.resolution_orders;
-    let a = &spectrum.amplitude;
-    let last = a.len().saturating_sub(2);
-    let mut harmonics: Vec<HarmonicPeak> = Vec::with_capacity(opts.harmonics);
-    let mut anchor: Option<f64> = None;
+    let slip_half = |expected: f64| (opts.min_search_bins * res).max(opts.slip_fraction * expected);
+    let main_k = kind.main_harmonics().min(opts.harmonics);
+    let mut harmonics: Vec<Option<HarmonicPeak>> = vec![None; opts.harmonics];
+    let mut anchor: Option<(usize, f64, f64)> = None; // (k, order, evidence)
+    for k in 1..=main_k {
+        let expected = k as f64 * theory_order;
+        let h = measure(spectrum, k, expected, expected, slip_half(expected), opts);
+        if h.significant
+            && h.explained_by.is_none()
+            && anchor.is_none_or(|(_, _, e)| h.evidence > e)
+        {
+            anchor = Some((k, h.found_order, h.evidence));
+        }
+        harmonics[k - 1] = Some(h);
+    }
     for k in 1..=opts.harmonics {
         let expected = k as f64 * theory_order;
-        let (centre, half) = match anchor {
-            Some(f1) => (k as f64 * f1, opts.min_search_bins * res),
-            None => (
-                expected,
-                (opts.min_search_bins * res).max(opts.slip_fraction * expected),
-            ),
-        };
-        let lo = spectrum.bin_of(centre - half).max(1);
-        let hi = spectrum.bin_of(centre + half).min(last);
-        // Largest interior local maximum; a window sitting on a neighbour's
-        // flank falls back to its largest bin.
-        let mut best: Option<usize> = None;
-        for b in lo..=hi {
-            let local_max = a[b] >= a[b - 1] && a[b] >= a[b + 1];
-            if local_max && best.is_none_or(|c| a[b] > a[c]) {
-                best = Some(b);
+        match anchor {
+            Some((ka, fa, _)) if k != ka => {
+                let centre = k as f64 * fa / ka as f64;
+                let half = opts.min_search_bins * res;
+                harmonics[k - 1] = Some(measure(spectrum, k, expected, centre, half, opts));
             }
+            Some(_) => {}
+            None if k > main_k => {
+                harmonics[k - 1] = Some(measure(
+                    spectrum,
+                    k,
+                    expected,
+                    expected,
+                    slip_half(expected),
+                    opts,
+                ));
+            }
+            None => {}
         }
-        let bin = best.unwrap_or_else(|| {
-            (lo..=hi)
-                .max_by(|&x, &y| a[x].total_cmp(&a[y]))
-                .unwrap_or(lo)
-        });
-        let peak = spectrum.refine(bin);
-        let floor_half = (FLOOR_MIN_BINS * res).max(FLOOR_HALFWIDTH_FRACTION * expected);
-        let (f_lo, f_hi) = (
-            spectrum.bin_of(expected - floor_half - half).max(1),
-            spectrum.bin_of(expected + floor_half + half).min(last + 1),
-        );
-        let floor = median(
-            (f_lo..=f_hi)
-                .filter(|&b| b + 2 < lo || b > hi + 2)
-                .map(|b| a[b])
-                .collect(),
-        );
-        let ratio = if floor > 0.0 { a[bin] / floor } else { 0.0 };
-        let independent = ((hi + 1 - lo) as f64 / HANN_ENBW_BINS).max(1.0);
-        // log10 p = log10 n − r²·log10 2, kept in logs so strong lines do
-        // not all underflow to the same number.
-        let evidence = (ratio * ratio * std::f64::consts::LOG10_2 - independent.log10()).max(0.0);
-        let p = 10f64.powf(-evidence);
-        let whole = peak.order.round();
-        let on_shaft_line = whole >= 1.0
-            && (peak.order - whole).abs() <= SHAFT_LINE_BINS * res
-            && (expected - whole).abs() > SHAFT_LINE_BINS * res;
-        let significant = p <= opts.harmonic_alpha;
-        if k == 1 && significant && !on_shaft_line {
-            anchor = Some(peak.order);
-        }
-        harmonics.push(HarmonicPeak {
-            k,
-            expected_order: expected,
-            found_order: peak.order,
-            rel_error: (peak.order - expected) / expected,
-            amplitude: peak.amplitude,
-            snr_db: if ratio > 0.0 {
-                20.0 * ratio.log10()
-            } else {
-                f64::NEG_INFINITY
-            },
-            false_alarm_probability: p,
-            evidence,
-            significant,
-            explained_by: on_shaft_line.then_some(Explanation::Shaft),
-        });
     }
     let mut finding = FaultFinding {
         kind,
         theory_order,
-        harmonics,
+        harmonics: harmonics.into_iter().flatten().collect(),
         evidence: 0.0,
     };
     finding.recount();
     finding
+}
+
+/// The largest peak within `centre ± half` and its significance over the
+/// floor around `expected`.
+fn measure(
+    spectrum: &OrderSpectrum,
+    k: usize,
+    expected: f64,
+    centre: f64,
+    half: f64,
+    opts: &DiagnosisOptions,
+) -> HarmonicPeak {
+    let res = spectrum.resolution_orders;
+    let a = &spectrum.amplitude;
+    let last = a.len().saturating_sub(2);
+    let lo = spectrum.bin_of(centre - half).max(1);
+    let hi = spectrum.bin_of(centre + half).min(last);
+    // Largest interior local maximum; a window sitting on a neighbour's
+    // flank falls back to its largest bin.
+    let mut best: Option<usize> = None;
+    for b in lo..=hi {
+        let local_max = a[b] >= a[b - 1] && a[b] >= a[b + 1];
+        if local_max && best.is_none_or(|c| a[b] > a[c]) {
+            best = Some(b);
+        }
+    }
+    let bin = best.unwrap_or_else(|| {
+        (lo..=hi)
+            .max_by(|&x, &y| a[x].total_cmp(&a[y]))
+            .unwrap_or(lo)
+    });
+    let peak = spectrum.refine(bin);
+    let floor_half = (FLOOR_MIN_BINS * res).max(FLOOR_HALFWIDTH_FRACTION * expected);
+    let (f_lo, f_hi) = (
+        spectrum.bin_of(expected - floor_half - half).max(1),
+        spectrum.bin_of(expected + floor_half + half).min(last + 1),
+    );
+    let floor = median(
+        (f_lo..=f_hi)
+            .filter(|&b| b + 2 < lo || b > hi + 2)
+            .map(|b| a[b])
+            .collect(),
+    );
+    let ratio = if floor > 0.0 { a[bin] / floor } else { 0.0 };
+    let independent = ((hi + 1 - lo) as f64 / HANN_ENBW_BINS).max(1.0);
+    // log10 p = log10 n − r²·log10 2, kept in logs so strong lines do
+    // not all underflow to the same number.
+    let evidence = (ratio * ratio * std::f64::consts::LOG10_2 - independent.log10()).max(0.0);
+    let p = 10f64.powf(-evidence);
+    let whole = peak.order.round();
+    let on_shaft_line = whole >= 1.0
+        && (peak.order - whole).abs() <= SHAFT_LINE_BINS * res
+        && (expected - whole).abs() > SHAFT_LINE_BINS * res;
+    HarmonicPeak {
+        k,
+        expected_order: expected,
+        found_order: peak.order,
+        rel_error: (peak.order - expected) / expected,
+        amplitude: peak.amplitude,
+        snr_db: if ratio > 0.0 {
+            20.0 * ratio.log10()
+        } else {
+            f64::NEG_INFINITY
+        },
+        false_alarm_probability: p,
+        evidence,
+        significant: p <= opts.harmonic_alpha,
+        explained_by: on_shaft_line.then_some(Explanation::Shaft),
+    }
 }

@@ -41,6 +41,18 @@ impl FaultKind {
     /// The three fault families searched.
     pub const FAULTS: [FaultKind; 3] = [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller];
 
+    /// Harmonics k = 1..=this are the family's main lines: a fault shows
+    /// at least one of them. For a roller it is 1×BSF or 2×BSF (a defect
+    /// striking both races shows at 2×BSF and not at BSF, NOTES.md "Fault
+    /// kinematics"); for the races the fundamental. Higher harmonics alone
+    /// are as likely sidebands of something else.
+    pub fn main_harmonics(self) -> usize {
+        match self {
+            FaultKind::Roller => 2,
+            _ => 1,
+        }
+    }
+
     /// Lower-case name, as in JSON.
     pub fn name(self) -> &'static str {
         match self {

@@ -48,7 +48,7 @@ pub fn diagnose(
     // NOTES.md "Fault kinematics"). Higher harmonics alone are as likely
     // sidebands of something else.
     let qualifies = |f: &FaultFinding| {
-        let main_k = if f.kind == FaultKind::Roller { 2 } else { 1 };
+        let main_k = f.kind.main_harmonics();
         f.evidence >= opts.min_evidence
             && f.harmonics
                 .iter()
@@ -89,7 +89,7 @@ pub fn diagnose(
         let strongest = findings
             .iter()
             .flat_map(|f| {
-                let main_k = if f.kind == FaultKind::Roller { 2 } else { 1 };
+                let main_k = f.kind.main_harmonics();
                 f.harmonics
                     .iter()
                     .filter(move |h| h.k <= main_k && h.explained_by.is_none())
@@ -235,6 +235,32 @@ mod tests {
         // Only outer's 3× present: higher harmonics alone do not qualify.
         let (d, _) = verdict(&spectrum(&[(10.754, 1.0)]));
         assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+    }
+
+    #[test]
+    fn a_roller_striking_both_races_is_found_at_two_bsf_past_a_weak_sideband() {
+        // No line at BSF = 2.3568; 2×BSF strong, and a weak but significant
+        // sideband 1.7 % below BSF inside the wide 1× window. Anchoring on
+        // that sideband would search 2× around 4.633 and miss 4.7136.
+        let bsf = 2.3568;
+        let s = spectrum(&[(2.0 * bsf, 1.0), (0.983 * bsf, 0.1)]);
+        let (d, f) = verdict(&s);
+        assert_eq!(d.kind, FaultKind::Roller, "{}", d.reason);
+        let two = &f[2].harmonics[1];
+        assert!(
+            (two.found_order - 2.0 * bsf).abs() <= RES,
+            "2x found at {}",
+            two.found_order
+        );
+        // The 1× is then looked for at half the located 2× (±3 bins, plus
+        // up to a bin of peak refinement), where there is only floor.
+        let one = &f[2].harmonics[0];
+        assert!(
+            (one.found_order - bsf).abs() <= 4.0 * RES,
+            "1x at {}",
+            one.found_order
+        );
+        assert!(!one.significant);
     }
 
     #[test]
