@@ -30,9 +30,10 @@ pub enum Family {
 #[serde(rename_all = "kebab-case")]
 pub enum Metric {
     /// The paper's ACSF: amplitude of the normalised order spectrum at the
-    /// family's 1× order.
+    /// family's 1× order (k× where a check names k).
     Acsf,
-    /// Significance of the 1× line over the local noise floor, dB.
+    /// Significance of the 1× line (k× where a check names k) over the
+    /// local noise floor, dB.
     SnrDb,
     /// Peak absolute acceleration of the analysed channel, m/s².
     PeakAccel,
@@ -65,6 +66,11 @@ pub enum Check {
         family: Family,
         control: String,
         metric: Metric,
+        /// Harmonic whose line `acsf` and `snr-db` read (default 1): a
+        /// roller defect striking both races shows at 2×BSF and has no
+        /// line at BSF, so its significance is read at k = 2.
+        #[serde(default = "first_harmonic")]
+        k: u32,
         /// Minimum margin, dB.
         margin_db: f64,
     },
@@ -105,6 +111,10 @@ pub enum Check {
         variant: Variant,
         bound: f64,
     },
+}
+
+fn first_harmonic() -> u32 {
+    1
 }
 
 impl Check {

@@ -54,11 +54,17 @@ fn harmonic(a: &Analysis, family: Family, k: u32) -> Option<(f64, f64, f64, f64)
 
 /// The value of `metric` for `run`, reading the family's 1× line.
 pub fn metric_of(run: &RunOutcome, family: Family, m: Metric) -> f64 {
+    metric_at(run, family, m, 1)
+}
+
+/// The value of `metric` for `run`, reading the family's k× line (levels
+/// do not depend on k).
+fn metric_at(run: &RunOutcome, family: Family, m: Metric, k: u32) -> f64 {
     match m {
         Metric::PeakAccel => run.peak_accel_m_s2,
         Metric::RmsAccel => run.rms_accel_m_s2,
-        Metric::Acsf => harmonic(&run.analysis, family, 1).map_or(f64::NAN, |h| h.2),
-        Metric::SnrDb => harmonic(&run.analysis, family, 1).map_or(f64::NAN, |h| h.3),
+        Metric::Acsf => harmonic(&run.analysis, family, k).map_or(f64::NAN, |h| h.2),
+        Metric::SnrDb => harmonic(&run.analysis, family, k).map_or(f64::NAN, |h| h.3),
     }
 }
 
@@ -220,21 +226,27 @@ pub fn evaluate(
                 control,
                 metric: m,
                 margin_db: margin,
+                k,
                 ..
             } => {
                 let control_run = all
                     .runs_of(control)
                     .and_then(|(_, rs)| rs.iter().find(|r| r.variant == *variant));
                 for r in of_variant(*variant) {
+                    let line = match (m, k) {
+                        (Metric::Acsf | Metric::SnrDb, 2..) => format!(" {k}x"),
+                        _ => String::new(),
+                    };
                     let name = format!(
-                        "{} {:?} over {control} ({})",
+                        "{}{line} {:?} over {control} ({})",
                         family_name(*family),
                         m,
                         label(r)
                     );
                     match control_run {
                         Some(c) => {
-                            let (a, b) = (metric_of(r, *family, *m), metric_of(c, *family, *m));
+                            let (a, b) =
+                                (metric_at(r, *family, *m, *k), metric_at(c, *family, *m, *k));
                             let got = margin_db(a, b, *m);
                             out.push(row(name, b, a, f64::NAN, *margin, got >= *margin,
                                 format!("margin {got:.1} dB (needs {margin:.1} dB): fault {a:.4e}, control {b:.4e}")));
