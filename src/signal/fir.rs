@@ -153,58 +153,11 @@ impl BandPass {
     }
 
     /// Filters `x` with the delay removed (output aligned with input, same
-    /// length): linear convolution by overlap-save in FFT blocks of
-    /// [`BLOCK_TAPS_FACTOR`]·taps (≥ [`MIN_BLOCK`]) points, so the work is
-    /// cache-sized whatever the record length.
+    /// length), by [`convolve_same`].
     pub fn apply(&self, x: &[f64], planner: &mut Planner) -> Vec<f64> {
-        let l = self.taps.len();
-        let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
-        let hop = n_fft - (l - 1);
-        let h = planner.real_spectrum(&self.taps, n_fft);
-        let fwd = planner.forward_real(n_fft);
-        let inv = planner.inverse_real(n_fft);
-        let mut frame = fwd.make_input_vec();
-        let mut spec = fwd.make_output_vec();
-        let mut out_frame = inv.make_output_vec();
-        let delay = (l - 1) / 2;
-        let mut y = vec![0.0; x.len()];
-        let scale = 1.0 / n_fft as f64;
-        // Full convolution output index m = n + delay; block b yields
-        // m ∈ [b·hop, b·hop + hop), from inputs [b·hop − (l − 1), b·hop + hop).
-        let total = x.len() + delay;
-        let mut m0 = 0usize;
-        while m0 < total {
-            for (i, v) in frame.iter_mut().enumerate() {
-                let idx = m0 as isize - (l as isize - 1) + i as isize;
-                *v = if idx >= 0 && (idx as usize) < x.len() {
-                    x[idx as usize]
-                } else {
-                    0.0
-                };
-            }
-            fwd.process(&mut frame, &mut spec)
-                .expect("buffer lengths come from the plan");
-            for (s, hk) in spec.iter_mut().zip(&h) {
-                *s *= *hk;
-            }
-            spec[0].im = 0.0;
-            if n_fft.is_multiple_of(2) {
-                spec[n_fft / 2].im = 0.0;
-            }
-            inv.process(&mut spec, &mut out_frame)
-                .expect("buffer lengths come from the plan");
-            for j in 0..hop {
-                let m = m0 + j;
-                if m >= delay && m - delay < x.len() {
-                    y[m - delay] = out_frame[l - 1 + j] * scale;
-                }
-            }
-            m0 += hop;
-        }
-        y
+        convolve_same(&self.taps, x, planner)
     }
 
-    /// Gain |H(f)| at `f_hz` for a sampling rate `fs_hz`.
     /// The Hilbert quadrature of [`Self::taps`] at sampling rate `fs_hz`,
     /// scaled alike: filtering with `taps + j·quadrature` gives the analytic
     /// band signal (`band_envelope.rs`).
@@ -217,6 +170,7 @@ impl BandPass {
         q
     }
 
+    /// Gain |H(f)| at `f_hz` for a sampling rate `fs_hz`.
     pub fn gain(&self, f_hz: f64, fs_hz: f64) -> f64 {
         let w = std::f64::consts::TAU * f_hz / fs_hz;
         let s: Complex<f64> = self
@@ -227,6 +181,83 @@ impl BandPass {
             .sum();
         s.norm()
     }
+}
+
+/// An odd-length linear-phase filter applied without delay (SciPy's
+/// `convolve(x, h, mode="same")`): linear convolution by overlap-save in FFT
+/// blocks of [`BLOCK_TAPS_FACTOR`]·taps (≥ [`MIN_BLOCK`]) points, so the
+/// work and memory are block-sized whatever the record length.
+pub fn convolve_same(taps: &[f64], x: &[f64], planner: &mut Planner) -> Vec<f64> {
+    let l = taps.len();
+    let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
+    let hop = n_fft - (l - 1);
+    let h = planner.real_spectrum(taps, n_fft);
+    let fwd = planner.forward_real(n_fft);
+    let inv = planner.inverse_real(n_fft);
+    let mut frame = fwd.make_input_vec();
+    let mut spec = fwd.make_output_vec();
+    let mut out_frame = inv.make_output_vec();
+    let delay = (l - 1) / 2;
+    let mut y = vec![0.0; x.len()];
+    let scale = 1.0 / n_fft as f64;
+    // Full convolution output index m = n + delay; block b yields
+    // m ∈ [b·hop, b·hop + hop), from inputs [b·hop − (l − 1), b·hop + hop).
+    let total = x.len() + delay;
+    let mut m0 = 0usize;
+    while m0 < total {
+        for (i, v) in frame.iter_mut().enumerate() {
+            let idx = m0 as isize - (l as isize - 1) + i as isize;
+            *v = if idx >= 0 && (idx as usize) < x.len() {
+                x[idx as usize]
+            } else {
+                0.0
+            };
+        }
+        fwd.process(&mut frame, &mut spec)
+            .expect("buffer lengths come from the plan");
+        for (s, hk) in spec.iter_mut().zip(&h) {
+            *s *= *hk;
+        }
+        spec[0].im = 0.0;
+        if n_fft.is_multiple_of(2) {
+            spec[n_fft / 2].im = 0.0;
+        }
+        inv.process(&mut spec, &mut out_frame)
+            .expect("buffer lengths come from the plan");
+        for j in 0..hop {
+            let m = m0 + j;
+            if m >= delay && m - delay < x.len() {
+                y[m - delay] = out_frame[l - 1 + j] * scale;
+            }
+        }
+        m0 += hop;
+    }
+    y
+}
+
+/// Taps of the low-pass with a flat pass band to `pass_hz` and a raised-
+/// cosine roll-off to zero at `stop_hz`:
+/// h[m] = (2f_c/fs)·sinc(2f_c m/fs)·cos(2πWm/fs)/(1 − (4Wm/fs)²), with
+/// f_c = (pass + stop)/2 and W = (stop − pass)/2 (the raised-cosine pulse).
+/// It decays as 1/m³: truncated at ±4·fs/(stop − pass) samples, where it is
+/// below 2e-4 of its peak.
+pub fn raised_cosine_lowpass(pass_hz: f64, stop_hz: f64, fs_hz: f64) -> Vec<f64> {
+    let fc = 0.5 * (pass_hz + stop_hz) / fs_hz;
+    let w = 0.5 * (stop_hz - pass_hz) / fs_hz;
+    let half = (4.0 / (stop_hz - pass_hz) * fs_hz).ceil() as usize;
+    (0..=2 * half)
+        .map(|n| {
+            let m = n as f64 - half as f64;
+            let x = 4.0 * w * m;
+            // At |4Wm| = 1 the ratio is 0/0; its limit is π/4.
+            let roll = if (x.abs() - 1.0).abs() < 1e-9 {
+                std::f64::consts::FRAC_PI_4
+            } else {
+                (std::f64::consts::TAU * w * m).cos() / (1.0 - x * x)
+            };
+            2.0 * fc * sinc(2.0 * fc * m) * roll
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -275,5 +306,39 @@ mod tests {
         assert!(BandPass::new(0.0, 2_000.0, 12_000.0).is_err());
         assert!(BandPass::new(1_000.0, 6_000.0, 12_000.0).is_err());
         assert!(BandPass::with_taps(1_000.0, 2_000.0, 12_000.0, 10).is_err());
+    }
+
+    /// The truncated raised-cosine low-pass against its design response:
+    /// 1 in the pass band, ½ mid-roll-off, 0 past the stop edge; the
+    /// truncation at ±4 fs/(stop − pass) leaves errors below 1e-3.
+    const LOWPASS_RESPONSE_TOL: f64 = 1e-3;
+
+    #[test]
+    fn raised_cosine_lowpass_has_its_design_response() {
+        let fs = 51_200.0;
+        let (pass, stop) = (1_000.0, 1_250.0);
+        let h = raised_cosine_lowpass(pass, stop, fs);
+        let gain = |f: f64| {
+            let w = std::f64::consts::TAU * f / fs;
+            let c = 0.5 * (h.len() as f64 - 1.0);
+            h.iter()
+                .enumerate()
+                .map(|(n, &v)| v * (w * (n as f64 - c)).cos())
+                .sum::<f64>()
+        };
+        for (f, want) in [
+            (0.0, 1.0),
+            (600.0, 1.0),
+            (pass, 1.0),
+            (1_125.0, 0.5),
+            (stop, 0.0),
+            (3_000.0, 0.0),
+        ] {
+            assert!(
+                (gain(f) - want).abs() < LOWPASS_RESPONSE_TOL,
+                "{f} Hz: {}",
+                gain(f)
+            );
+        }
     }
 }

@@ -7,8 +7,8 @@ use crate::speed::SpeedProfile;
 use super::angle::{resample_to_angle, AngleTrack};
 use super::angle_time::{angle_time, AngleTimeParams, OrderFrequencyMap};
 use super::band_envelope::{band_envelope, BandEnvelope};
-use super::fft::{smooth_len, Planner};
-use super::fir::BandPass;
+use super::fft::Planner;
+use super::fir::{convolve_same, raised_cosine_lowpass, BandPass};
 use super::kurtogram::{fast_kurtogram, KurtogramLimits};
 use super::normalise::local_normalise;
 use super::{
@@ -121,30 +121,22 @@ fn check_input(
     Ok(())
 }
 
-/// Low-passes `x` at `pass_hz` (raised-cosine taper to `stop_hz`) by FFT,
-/// padded so the ends do not wrap into each other.
-fn lowpass(x: &[f64], fs_hz: f64, pass_hz: f64, stop_hz: f64, planner: &mut Planner) -> Vec<f64> {
+/// The squared envelope low-passed to its envelope band: flat to `pass_hz`,
+/// raised-cosine roll-off to `stop_hz`, by overlap-save FIR (block-sized
+/// memory; a record-length FFT here was the analysis' largest buffer). The
+/// mean is taken out first so the record's ends do not ring.
+fn lowpass(
+    mut x: Vec<f64>,
+    fs_hz: f64,
+    pass_hz: f64,
+    stop_hz: f64,
+    planner: &mut Planner,
+) -> Vec<f64> {
     let mean = x.iter().sum::<f64>() / x.len() as f64;
-    // The taper's impulse response decays within a few 1/(stop − pass).
-    let pad = (4.0 * fs_hz / (stop_hz - pass_hz)).ceil() as usize;
-    let n = smooth_len(x.len() + pad);
-    let centred: Vec<f64> = x.iter().map(|v| v - mean).collect();
-    let mut spec = planner.real_spectrum(&centred, n);
-    drop(centred);
-    let df = fs_hz / n as f64;
-    for (k, c) in spec.iter_mut().enumerate() {
-        let f = k as f64 * df;
-        let g = if f <= pass_hz {
-            1.0
-        } else if f >= stop_hz {
-            0.0
-        } else {
-            0.5 + 0.5 * (std::f64::consts::PI * (f - pass_hz) / (stop_hz - pass_hz)).cos()
-        };
-        *c *= g;
-    }
-    let mut y = planner.real_signal(&mut spec, n);
-    y.truncate(x.len());
+    x.iter_mut().for_each(|v| *v -= mean);
+    let taps = raised_cosine_lowpass(pass_hz, stop_hz, fs_hz);
+    let mut y = convolve_same(&taps, &x, planner);
+    drop(x);
     y.iter_mut().for_each(|v| *v += mean);
     y
 }
@@ -279,8 +271,7 @@ pub fn analyze(
     let (spectrum, order_frequency_map) = match opts.method {
         OrderMethod::ComputedOrderTracking => {
             let stop_hz = envelope_bw_hz * LOWPASS_STOP_FACTOR;
-            let smooth = lowpass(&se, fs_hz, envelope_bw_hz, stop_hz, &mut planner);
-            drop(se);
+            let smooth = lowpass(se, fs_hz, envelope_bw_hz, stop_hz, &mut planner);
             let spr = (2.0 * RESAMPLING_MARGIN * stop_hz / f_min).ceil();
             let mut grid = resample_to_angle(&smooth, &track, spr);
             drop(smooth);
