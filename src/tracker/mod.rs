@@ -96,8 +96,10 @@ impl Default for TrackerOptions {
             // order) of a roller line and the shaft sidebands (±1) of an
             // inner-race line stay apart.
             window_revolutions: 6.0,
-            // 20 frames/s: the ridge samples a 1000 rpm/s run-up every 50 rpm.
-            hop_s: 0.05,
+            // 10 frames/s: the ridge samples a 1000 rpm/s run-up every 100 rpm;
+            // the refinement follows faster changes. (0.05 s cost 1.3 s per
+            // 60 s record at 51.2 kHz for no measurable gain in accuracy.)
+            hop_s: 0.1,
             // ≥ 100 rows/s is the contract of `axlebox speed`.
             output_rate_hz: 200.0,
             refinement: Refinement::PhaseDemodulation,

@@ -22,9 +22,11 @@ use super::{
 /// full comb there, while inside the range only a sub- or super-harmonic
 /// would match.
 const GUARD_FACTOR: f64 = 2.0;
-/// Relative step of the log-spaced speed grid: 0.2 % (≈ 3000 points over
-/// the guarded 60–6000 rpm range), finer than the comb's sharpest peak.
-const GRID_REL_STEP: f64 = 0.002;
+/// Relative step of the log-spaced speed grid: 0.4 % (≈ 1500 points over
+/// the guarded 60–6000 rpm range), a sixth of the comb's sharpest peak (a
+/// 6-revolution window resolves 1/6 order, 2.4 % of BPFO ≈ 7); the ridge is
+/// interpolated between grid points and refined by phase demodulation.
+const GRID_REL_STEP: f64 = 0.004;
 /// Narrowest envelope band, Hz: a resonance with 5 % damping at 15 kHz is
 /// 1.5 kHz wide; narrower bands lose the impacts' energy.
 const MIN_BAND_HZ: f64 = 1500.0;
