@@ -232,7 +232,7 @@ fn constant_speed_recordings_within_one_percent() {
         ..TrackerOptions::default()
     };
     let mut failures = Vec::new();
-    println!("| file | stated rpm | reference rpm | estimated rpm | error vs reference % | error vs stated % | confident % | family | gated |");
+    println!("| file | stated rpm | reference rpm | estimated rpm | error vs reference % | error vs stated % | confident % | family | scale margin z (rival) | shaft evidence | gated |");
     for (list, gated) in [(GATED, true), (UNGATED, false)] {
         for &(file, preset, stated, reference) in list {
             let rec = read_recording(&dir.join(file), &ReadOptions::default()).expect("readable");
@@ -254,11 +254,15 @@ fn constant_speed_recordings_within_one_percent() {
             let err = (est - reference_rpm) / reference_rpm;
             let confident = t.confident_fraction();
             println!(
-                "| {file} | {stated} | {reference_rpm:.1} | {est:.1} | {:+.3} | {:+.3} | {:.0} | {:?} | {} |",
+                "| {file} | {stated} | {reference_rpm:.1} | {est:.1} | {:+.3} | {:+.3} | {:.0} | {:?} | {} | {:.2} | {} |",
                 100.0 * err,
                 100.0 * (est - stated) / stated,
                 100.0 * confident,
                 t.diagnostics.dominant_family,
+                t.diagnostics
+                    .scale_rival
+                    .map_or("—".to_string(), |r| format!("{:.2} ({:?})", r.margin_z, r.family)),
+                t.diagnostics.shaft_evidence,
                 if gated { "yes" } else { "no" }
             );
             if !gated {

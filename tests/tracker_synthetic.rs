@@ -27,11 +27,13 @@ fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> axlebox::tracker
     let t = track(&x, FS_HZ, &orders, opts).expect("track");
     let err = rel_rms_error(&t.time_s, &t.speed_rpm, &recipe.profile, recipe.duration_s);
     println!(
-        "{name}: relative RMS speed error {:.4} %, confident {:.1} %, {}, family {:?}, band {:?}, warnings {:?}",
+        "{name}: relative RMS speed error {:.4} %, confident {:.1} %, {}, family {:?}, scale rival {:?}, shaft evidence {:.2}, band {:?}, warnings {:?}",
         100.0 * err,
         100.0 * t.confident_fraction(),
         z_quantiles(&t.diagnostics.ridge_z),
         t.diagnostics.dominant_family,
+        t.diagnostics.scale_rival,
+        t.diagnostics.shaft_evidence,
         t.diagnostics.envelope_band,
         t.warnings
     );

@@ -16,7 +16,7 @@ use realfft::RealFftPlanner;
 
 use crate::bearing::CharacteristicOrders;
 
-use super::comb::{Comb, SpeedGrid, TfrChoice};
+use super::comb::{Comb, Family, SpeedGrid, TfrChoice};
 use super::tfr::{FrameAnalyser, Tfr};
 
 /// Longest window, s: six revolutions down to 180 rpm. Longer windows would
@@ -41,6 +41,8 @@ pub(crate) struct AdaptiveInput<'a> {
     pub reference_rpm: &'a [f64],
     pub window_revolutions: f64,
     pub hop_s: f64,
+    /// The fault family the record is known to carry, if any.
+    pub known_fault: Option<Family>,
 }
 
 /// One window length: analysers, one-frame TFRs and the comb's tables.
@@ -86,6 +88,7 @@ pub(crate) fn adaptive_likelihood(input: &AdaptiveInput) -> Vec<f32> {
                     raw: &raw_choice,
                     envelope: &env_choice,
                 },
+                input.known_fault,
             );
             Class {
                 env,

@@ -104,14 +104,6 @@ impl Family {
         Family::RollerSpin,
     ];
 
-    /// The fault families in the comb (all but the shaft).
-    pub(crate) const FAULTS: [Family; 4] = [
-        Family::Outer,
-        Family::Inner,
-        Family::RollerBothRaces,
-        Family::RollerSpin,
-    ];
-
     /// Where the family's lines are read.
     pub(crate) fn source(self) -> Source {
         match self {
@@ -180,6 +172,9 @@ pub(crate) struct Comb {
     /// where the line lies outside its TFR (treated as noise: zero evidence).
     lookups: Vec<Option<Lookup>>,
     per_speed: usize,
+    /// The families in each speed's lookups: both shaft families, then the
+    /// fault families the comb may choose from.
+    families: Vec<Family>,
 }
 
 /// For each candidate speed, which TFR (by index into the caller's list) of
@@ -192,13 +187,19 @@ pub(crate) struct TfrChoice<'a> {
 }
 
 impl Comb {
+    /// `known_fault`: the one fault family the record is known to carry, or
+    /// `None` to let every frame and candidate take the best of all four.
     pub(crate) fn new(
         orders: &CharacteristicOrders,
         grid: &SpeedGrid,
         tfrs: &[Tfr],
         choice: &TfrChoice,
+        known_fault: Option<Family>,
     ) -> Self {
-        let families = Family::ALL;
+        let families: Vec<Family> = match known_fault {
+            Some(f) => vec![Family::Shaft, Family::ShaftEnvelope, f],
+            None => Family::ALL.to_vec(),
+        };
         let per_speed = families.len() * LOOKUPS_PER_FAMILY;
         let mut lookups = Vec::with_capacity(grid.speed_rpm.len() * per_speed);
         for (j, &rpm) in grid.speed_rpm.iter().enumerate() {
@@ -228,7 +229,16 @@ impl Comb {
                 }
             }
         }
-        Self { lookups, per_speed }
+        Self {
+            lookups,
+            per_speed,
+            families,
+        }
+    }
+
+    /// The fault families this comb chooses from.
+    pub(crate) fn fault_families(&self) -> &[Family] {
+        &self.families[2..]
     }
 
     /// Likelihood of every candidate speed in `frame`, into `out`.
@@ -259,8 +269,8 @@ impl Comb {
         }
     }
 
-    /// Evidence of each family (in [`Family::ALL`] order) at speed index
-    /// `j` in `frame`.
+    /// Evidence of each family (in [`Family::ALL`] order, zero for a family
+    /// left out of the comb) at speed index `j` in `frame`.
     pub(crate) fn family_evidence(&self, tfrs: &[Tfr], frame: usize, j: usize) -> [f32; 6] {
         let row = &self.lookups[j * self.per_speed..(j + 1) * self.per_speed];
         let read = |l: &Option<Lookup>| match l {
@@ -268,9 +278,49 @@ impl Comb {
             None => 0.0,
         };
         let mut out = [0.0; 6];
-        for (o, fam) in out.iter_mut().zip(row.chunks_exact(LOOKUPS_PER_FAMILY)) {
-            *o = fam[..FAULT_HARMONICS].iter().map(read).sum();
+        for (family, lines) in self
+            .families
+            .iter()
+            .zip(row.chunks_exact(LOOKUPS_PER_FAMILY))
+        {
+            let k = Family::ALL
+                .iter()
+                .position(|f| f == family)
+                .expect("a comb family is one of ALL");
+            out[k] = lines[..FAULT_HARMONICS].iter().map(read).sum();
         }
         out
     }
+}
+
+/// The fault family with the most evidence along the confident ridge.
+pub(crate) fn dominant_family(
+    comb: &Comb,
+    tfrs: &[Tfr],
+    path: &[usize],
+    j0: usize,
+    flags: &[super::RowFlag],
+) -> Family {
+    let mut total = [0.0f64; 6];
+    for (f, (&p, flag)) in path.iter().zip(flags).enumerate() {
+        if *flag != super::RowFlag::Confident {
+            continue;
+        }
+        for (t, e) in total.iter_mut().zip(comb.family_evidence(tfrs, f, j0 + p)) {
+            *t += e as f64;
+        }
+    }
+    strongest_fault(comb, &total)
+}
+
+/// The comb's fault family with the most `evidence` (in [`Family::ALL`]
+/// order).
+pub(crate) fn strongest_fault<T: Copy + PartialOrd>(comb: &Comb, evidence: &[T; 6]) -> Family {
+    let k = comb
+        .fault_families()
+        .iter()
+        .map(|f| Family::ALL.iter().position(|a| a == f).expect("in ALL"))
+        .max_by(|&a, &b| evidence[a].partial_cmp(&evidence[b]).expect("finite"))
+        .expect("at least one fault family");
+    Family::ALL[k]
 }

@@ -12,7 +12,10 @@
 //! range with confident evidence at least as strong as the in-range ridge's,
 //! the in-range ridge is following a sub- or super-harmonic and is flagged.
 
-use super::RowFlag;
+use super::{RowFlag, SpeedTrack, TrackerOptions};
+
+/// Fraction of flagged rows above which the whole track gets a warning.
+const WARN_FRACTION: f64 = 0.2;
 
 /// Ridge z-score of pure noise's upper tail (its 90th percentile is ≤ 3.7):
 /// confidence is zero at and below it.
@@ -82,6 +85,45 @@ impl RangeCheck {
             RowFlag::Confident
         }
     }
+}
+
+/// Warnings about the whole track.
+pub(crate) fn track_warnings(track: &SpeedTrack, opts: &TrackerOptions) -> Vec<String> {
+    let n = track.flags.len().max(1) as f64;
+    let share = |flag: RowFlag| track.flags.iter().filter(|f| **f == flag).count() as f64 / n;
+    let mut out = Vec::new();
+    let confident = track.confident_fraction();
+    if confident == 0.0 {
+        out.push(
+            "no speed ridge stands above the noise anywhere in the record: \
+             the estimate is not usable (pure noise, no rotating machine, \
+             or a speed outside the range)"
+                .to_string(),
+        );
+    } else if 1.0 - confident > WARN_FRACTION {
+        out.push(format!(
+            "{:.0} % of the record has low confidence or is out of range; \
+             those rows are flagged",
+            100.0 * (1.0 - confident)
+        ));
+    }
+    let below = share(RowFlag::BelowRange);
+    if below > 0.0 {
+        out.push(format!(
+            "{:.0} % of the record looks slower than --min-rpm {} (or at rest)",
+            100.0 * below,
+            opts.min_rpm
+        ));
+    }
+    let above = share(RowFlag::AboveRange);
+    if above > 0.0 {
+        out.push(format!(
+            "{:.0} % of the record looks faster than --max-rpm {}",
+            100.0 * above,
+            opts.max_rpm
+        ));
+    }
+    out
 }
 
 #[cfg(test)]

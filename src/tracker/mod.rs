@@ -37,6 +37,7 @@ mod pipeline;
 pub mod plot;
 mod refine;
 mod ridge;
+mod scale;
 mod spectrum;
 pub mod tacho;
 mod tfr;
@@ -46,6 +47,7 @@ pub use error::TrackerError;
 pub use fit::PolyFit;
 pub use kurtosis::Band;
 pub use pipeline::track;
+pub use scale::ScaleRival;
 pub use tacho::{tacho_speed, TachoSpeed};
 
 use crate::speed::{SpeedProfile, Tabulated};
@@ -81,6 +83,17 @@ pub struct TrackerOptions {
     pub output_rate_hz: f64,
     /// Whether to refine the ridge.
     pub refinement: Refinement,
+    /// The fault family the record is known to carry (a seeded-fault test,
+    /// a diagnosed bearing), or `None` to let the comb choose.
+    ///
+    /// The fault families are scale copies of one another: a BPFI comb at
+    /// speed s is a 2×BSF comb at s·BPFI/(2·BSF). Only other lines at the
+    /// same speed (shaft harmonics, shaft or cage sidebands) tell them
+    /// apart; a record with a single unmodulated comb (the paper's literal
+    /// inner-race and roller rules) determines the speed only up to that
+    /// factor, and without this option the track is then flagged (see
+    /// [`TrackDiagnostics::scale_margin`]).
+    pub known_fault: Option<Family>,
 }
 
 impl Default for TrackerOptions {
@@ -103,6 +116,7 @@ impl Default for TrackerOptions {
             // ≥ 100 rows/s is the contract of `axlebox speed`.
             output_rate_hz: 200.0,
             refinement: Refinement::PhaseDemodulation,
+            known_fault: None,
         }
     }
 }
@@ -134,6 +148,14 @@ pub struct TrackDiagnostics {
     /// (roller slip, typically 0.98–1.0 on real bearings); 1 when the shaft
     /// lines were too weak to measure it or without refinement.
     pub fault_order_ratio: f64,
+    /// The fault family whose comb, at another speed, best rivals the
+    /// ridge's (the families are scale copies), with the ridge's margin
+    /// over it; `None` when no copy lies in range or the fault is known.
+    pub scale_rival: Option<ScaleRival>,
+    /// Mean evidence of the shaft harmonics at the confident ridge (raw,
+    /// plus the envelope's as corroboration, as in the comb): the lines
+    /// that tie the fault comb to one speed. Zero-mean on noise.
+    pub shaft_evidence: f64,
     /// Robust z-score of the comb likelihood at the ridge, per frame (frame
     /// i at i · hop_s): the evidence behind each confidence value.
     #[serde(skip)]

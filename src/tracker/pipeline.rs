@@ -6,11 +6,14 @@ use rustfft::FftPlanner;
 use crate::bearing::CharacteristicOrders;
 
 use super::adaptive::{adaptive_likelihood, AdaptiveInput};
-use super::comb::{max_order, Comb, Family, Source, SpeedGrid, TfrChoice};
-use super::confidence::{confidence_of, zscore_rows, RangeCheck};
+use super::comb::{
+    dominant_family, max_order, strongest_fault, Comb, Family, Source, SpeedGrid, TfrChoice,
+};
+use super::confidence::{confidence_of, track_warnings, zscore_rows, RangeCheck};
 use super::kurtosis::kurtosis_band;
 use super::refine::{refine, RefineInput};
 use super::ridge::{viterbi, Transition};
+use super::scale::{flag_if_ambiguous, shaft_corroboration, strongest_rival, ScaleInput};
 use super::spectrum::Spectrum;
 use super::tfr::{FrameSpec, Tfr};
 use super::{
@@ -43,8 +46,6 @@ const TAPER_FRACTION: f64 = 0.1;
 const PENALTY_AT_MAX_STEP: f64 = 3.0;
 /// Shortest record, s: a few frames at the shortest hop.
 const MIN_DURATION_S: f64 = 0.25;
-/// Fraction of flagged rows above which the whole track gets a warning.
-const WARN_FRACTION: f64 = 0.2;
 
 /// Estimates the shaft speed of a raw vibration record.
 ///
@@ -143,6 +144,7 @@ pub fn track(
             raw: &raw_tfr,
             envelope: &env_tfr,
         },
+        opts.known_fault,
     );
     let mut lik = vec![0.0f32; n_frames * n_grid];
     for (f, row) in lik.chunks_exact_mut(n_grid).enumerate() {
@@ -182,6 +184,7 @@ pub fn track(
         reference_rpm: &reference_rpm,
         window_revolutions: opts.window_revolutions,
         hop_s: opts.hop_s,
+        known_fault: opts.known_fault,
     });
     zscore_rows(&mut lik, n_grid);
     let path = viterbi(&lik, n_grid, j0, core, rule);
@@ -208,6 +211,25 @@ pub fn track(
         frame_flag.push(flag);
     }
     let dominant = dominant_family(&comb, &tfrs, &path, j0, &frame_flag);
+    let ridge: Vec<usize> = path.iter().map(|&p| j0 + p).collect();
+    // The fault family that explains the ridge in each frame: the comb
+    // takes the best one per candidate, so it may change along the record.
+    let frame_family: Vec<Family> = ridge
+        .iter()
+        .enumerate()
+        .map(|(f, &j)| strongest_fault(&comb, &comb.family_evidence(&tfrs, f, j)))
+        .collect();
+    let shaft_evidence = shaft_corroboration(&comb, &tfrs, &ridge, &frame_flag);
+    let scale_rival = strongest_rival(&ScaleInput {
+        lik: &lik,
+        grid: &grid,
+        ridge: &ridge,
+        ridge_family: &frame_family,
+        flags: &frame_flag,
+        core: (j0, j1),
+        orders,
+        families: comb.fault_families(),
+    });
 
     // Stage 5: refinement; stage 6: output rows.
     let frame_time: Vec<f64> = (0..n_frames).map(|f| f as f64 * opts.hop_s).collect();
@@ -259,10 +281,25 @@ pub fn track(
             dominant_family: dominant,
             refinement_orders,
             fault_order_ratio,
+            scale_rival,
+            shaft_evidence,
             ridge_z,
         },
     };
-    track.warnings = warnings(&track, opts);
+    // After the refinement, which needs the rows with real evidence even
+    // when that evidence fits two speeds; before the warnings and the fit,
+    // which must see the rows as flagged.
+    let mut ambiguity = Vec::new();
+    flag_if_ambiguous(
+        scale_rival.as_ref(),
+        shaft_evidence,
+        dominant,
+        &mut track.flags,
+        &mut track.confidence,
+        &mut ambiguity,
+    );
+    track.warnings = track_warnings(&track, opts);
+    track.warnings.extend(ambiguity);
     if let Some(degree) = opts.fit_degree {
         match fit::fit_track(&track, degree) {
             Ok(f) => track.fit = Some(f),
@@ -330,29 +367,6 @@ fn sub_bin_speed(grid: &SpeedGrid, row: &[f32], j: usize, core: (usize, usize)) 
     s * (delta * grid.log_step).exp()
 }
 
-/// The fault family with the most evidence along the confident ridge.
-fn dominant_family(
-    comb: &Comb,
-    tfrs: &[Tfr],
-    path: &[usize],
-    j0: usize,
-    flags: &[RowFlag],
-) -> Family {
-    let mut total = [0.0f64; 6];
-    for (f, (&p, flag)) in path.iter().zip(flags).enumerate() {
-        if *flag != RowFlag::Confident {
-            continue;
-        }
-        for (t, e) in total.iter_mut().zip(comb.family_evidence(tfrs, f, j0 + p)) {
-            *t += e as f64;
-        }
-    }
-    let k = (2..6)
-        .max_by(|&a, &b| total[a].total_cmp(&total[b]))
-        .expect("four fault families");
-    Family::FAULTS[k - 2]
-}
-
 /// Linear interpolation of (x, y) at `t`, held at the ends.
 pub(crate) fn interp(x: &[f64], y: &[f64], t: f64) -> f64 {
     let n = x.len();
@@ -365,43 +379,4 @@ pub(crate) fn interp(x: &[f64], y: &[f64], t: f64) -> f64 {
     let i = x.partition_point(|&v| v <= t) - 1;
     let u = (t - x[i]) / (x[i + 1] - x[i]);
     y[i] + u * (y[i + 1] - y[i])
-}
-
-/// Warnings about the whole track.
-fn warnings(track: &SpeedTrack, opts: &TrackerOptions) -> Vec<String> {
-    let n = track.flags.len().max(1) as f64;
-    let share = |flag: RowFlag| track.flags.iter().filter(|f| **f == flag).count() as f64 / n;
-    let mut out = Vec::new();
-    let confident = track.confident_fraction();
-    if confident == 0.0 {
-        out.push(
-            "no speed ridge stands above the noise anywhere in the record: \
-             the estimate is not usable (pure noise, no rotating machine, \
-             or a speed outside the range)"
-                .to_string(),
-        );
-    } else if 1.0 - confident > WARN_FRACTION {
-        out.push(format!(
-            "{:.0} % of the record has low confidence or is out of range; \
-             those rows are flagged",
-            100.0 * (1.0 - confident)
-        ));
-    }
-    let below = share(RowFlag::BelowRange);
-    if below > 0.0 {
-        out.push(format!(
-            "{:.0} % of the record looks slower than --min-rpm {} (or at rest)",
-            100.0 * below,
-            opts.min_rpm
-        ));
-    }
-    let above = share(RowFlag::AboveRange);
-    if above > 0.0 {
-        out.push(format!(
-            "{:.0} % of the record looks faster than --max-rpm {}",
-            100.0 * above,
-            opts.max_rpm
-        ));
-    }
-    out
 }
