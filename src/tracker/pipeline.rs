@@ -287,19 +287,18 @@ pub fn track(
         },
     };
     // After the refinement, which needs the rows with real evidence even
-    // when that evidence fits two speeds; before the warnings and the fit,
-    // which must see the rows as flagged.
-    let mut ambiguity = Vec::new();
+    // when that evidence fits two speeds, and after the warnings about that
+    // evidence (an ambiguous record is not noise); before the fit, which
+    // must see the rows as flagged.
+    track.warnings = track_warnings(&track, opts);
     flag_if_ambiguous(
         scale_rival.as_ref(),
         shaft_evidence,
         dominant,
         &mut track.flags,
         &mut track.confidence,
-        &mut ambiguity,
+        &mut track.warnings,
     );
-    track.warnings = track_warnings(&track, opts);
-    track.warnings.extend(ambiguity);
     if let Some(degree) = opts.fit_degree {
         match fit::fit_track(&track, degree) {
             Ok(f) => track.fit = Some(f),
