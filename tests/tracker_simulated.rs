@@ -148,8 +148,12 @@ fn paper_outer_quartic() {
     check_known("exp-outer-quartic.toml", Variant::Paper, Family::Outer);
 }
 
+/// Fails at present: with the family fixed to BPFI, the consistent
+/// variant's strong shaft-rate modulation puts envelope lines at 1×, 2×,
+/// 3× the shaft, which are the BPFI comb of a speed 9.92 × lower; the
+/// ridge follows that reading (90 % error, fitted quartic ≈ truth / 10).
 #[test]
-#[ignore = "simulates 60 s of the model (about a minute of CPU)"]
+#[ignore = "simulates 60 s of the model; FAILS (sub-harmonic lock at speed / BPFI), see the doc comment"]
 fn consistent_inner_quartic() {
     check_known("exp-inner-quartic.toml", Variant::Consistent, Family::Inner);
 }
