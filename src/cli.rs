@@ -49,15 +49,8 @@ pub struct SpeedArgs {
     /// er16k) or a bearing TOML file: its fault orders form the comb.
     #[arg(long)]
     pub bearing: String,
-    /// Lowest speed to look for, rpm.
-    #[arg(long, default_value_t = 60.0)]
-    pub min_rpm: f64,
-    /// Highest speed to look for, rpm.
-    #[arg(long, default_value_t = 6000.0)]
-    pub max_rpm: f64,
-    /// Largest shaft acceleration to follow, rpm/s.
-    #[arg(long = "max-accel", default_value_t = 1000.0)]
-    pub max_accel_rpm_per_s: f64,
+    #[command(flatten)]
+    pub tracker: TrackerArgs,
     /// Fit a polynomial of this degree to the confident part (the paper
     /// fits quartics: 4) and add a `fitted_rpm` column.
     #[arg(long)]
@@ -80,6 +73,39 @@ pub struct SpeedArgs {
     /// Tacho pulses per shaft revolution.
     #[arg(long, default_value_t = 1.0)]
     pub pulses_per_rev: f64,
+}
+
+/// Options of the tacholess speed tracker, shared by `speed` and `analyze`.
+#[derive(Debug, Args)]
+pub struct TrackerArgs {
+    /// Lowest speed to look for, rpm.
+    #[arg(long, default_value_t = 60.0)]
+    pub min_rpm: f64,
+    /// Highest speed to look for, rpm.
+    #[arg(long, default_value_t = 6000.0)]
+    pub max_rpm: f64,
+    /// Largest shaft acceleration to follow, rpm/s.
+    #[arg(long = "max-accel", default_value_t = 1000.0)]
+    pub max_accel_rpm_per_s: f64,
+    /// The fault the record is known to carry (a seeded-fault rig): the comb
+    /// then scores only that family and the shaft lines. Needed when the
+    /// record shows a fault comb and no shaft line, since the fault combs
+    /// are scale copies of each other.
+    #[arg(long, value_enum)]
+    pub known_fault: Option<KnownFaultArg>,
+}
+
+/// A fault family for `--known-fault`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum KnownFaultArg {
+    /// Outer race: BPFO.
+    Outer,
+    /// Inner race: BPFI.
+    Inner,
+    /// Rolling element striking both races: 2×BSF.
+    Roller,
+    /// Rolling element at its spin order BSF (the paper's literal roller rule).
+    RollerSpin,
 }
 
 /// `axlebox analyze`
@@ -114,6 +140,10 @@ pub struct AnalyzeArgs {
     /// Tabulated shaft speed, CSV with `time_s,speed_rpm`.
     #[arg(long, group = "speed")]
     pub speed_csv: Option<PathBuf>,
+    /// Tracker options, used when no speed option is given (the speed is
+    /// then estimated from the vibration).
+    #[command(flatten)]
+    pub tracker: TrackerArgs,
     /// Demodulation band `LO,HI` in Hz (default: fast kurtogram).
     #[arg(long, value_name = "LO,HI")]
     pub band_hz: Option<String>,

@@ -102,3 +102,41 @@ fn bad_range_is_a_usage_error() {
         .code(2)
         .stderr(predicates::str::contains("max_rpm"));
 }
+
+/// `analyze` with no speed option tracks the speed itself, with the same
+/// tracker flags as `speed` (range and known fault family).
+#[test]
+fn analyze_estimates_speed_with_the_tracker_flags() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let duration = 6.0;
+    let profile =
+        SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration], vec![900.0, 1800.0]).unwrap());
+    let r = Recipe::new(profile, duration, o.bpfo);
+    let wav = dir.path().join("run.wav");
+    write_wav(&wav, &r.samples());
+    let json = dir.path().join("a.json");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["analyze", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args([
+            "--min-rpm",
+            "300",
+            "--max-rpm",
+            "3000",
+            "--known-fault",
+            "outer",
+        ])
+        .args(["--json", json.to_str().unwrap()])
+        .assert()
+        .success();
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(doc["speed"]["source"], "estimated");
+    assert_eq!(doc["diagnosis"]["kind"], "outer");
+    let max_rpm = doc["speed"]["max_rpm"].as_f64().unwrap();
+    assert!(
+        (max_rpm - 1800.0).abs() < 0.02 * 1800.0,
+        "max speed {max_rpm}"
+    );
+}

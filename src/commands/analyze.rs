@@ -9,7 +9,7 @@ use axlebox::signal::{
     analyze, plot, Analysis, AnalysisError, AnalysisOptions, BandSelection, OrderMethod,
 };
 use axlebox::speed::{SpeedProfile, SpeedSpec};
-use axlebox::tracker::{track, TrackerOptions};
+use axlebox::tracker::track;
 use serde_json::json;
 
 use crate::cli::{AnalyzeArgs, MethodArg};
@@ -53,7 +53,12 @@ fn speed(
         let p = SpeedSpec::Table { path: csv.clone() }.build(duration_s)?;
         return Ok((p, "csv"));
     }
-    let estimate = track(&rec.samples, rec.fs_hz, orders, &TrackerOptions::default())?;
+    let estimate = track(
+        &rec.samples,
+        rec.fs_hz,
+        orders,
+        &super::speed::tracker_options(&args.tracker),
+    )?;
     Ok((estimate.to_profile(), "estimated"))
 }
 

@@ -8,9 +8,9 @@ use std::process::ExitCode;
 use axlebox::bearing::resolve_bearing;
 use axlebox::io::{read_recording, write_json, AtomicFile, ChannelSelector, ReadOptions};
 use axlebox::speed::{SpeedProfile, Tabulated};
-use axlebox::tracker::{plot::plot_track, tacho_speed, track, SpeedTrack, TrackerOptions};
+use axlebox::tracker::{plot::plot_track, tacho_speed, track, Family, SpeedTrack, TrackerOptions};
 
-use crate::cli::SpeedArgs;
+use crate::cli::{KnownFaultArg, SpeedArgs, TrackerArgs};
 
 /// File name of the plot inside `--report DIR`.
 const REPORT_PLOT: &str = "speed.png";
@@ -25,11 +25,8 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
     };
     let rec = read_recording(&args.input, &read)?;
     let opts = TrackerOptions {
-        min_rpm: args.min_rpm,
-        max_rpm: args.max_rpm,
-        max_accel_rpm_per_s: args.max_accel_rpm_per_s,
         fit_degree: args.fit_degree,
-        ..TrackerOptions::default()
+        ..tracker_options(&args.tracker)
     };
     let est = track(&rec.samples, rec.fs_hz, &orders, &opts)?;
 
@@ -294,5 +291,21 @@ impl<'a> Summary<'a> {
             }),
             comparison,
         }
+    }
+}
+
+/// The tracker's options from the shared command-line flags.
+pub(super) fn tracker_options(args: &TrackerArgs) -> TrackerOptions {
+    TrackerOptions {
+        min_rpm: args.min_rpm,
+        max_rpm: args.max_rpm,
+        max_accel_rpm_per_s: args.max_accel_rpm_per_s,
+        known_fault: args.known_fault.map(|k| match k {
+            KnownFaultArg::Outer => Family::Outer,
+            KnownFaultArg::Inner => Family::Inner,
+            KnownFaultArg::Roller => Family::RollerBothRaces,
+            KnownFaultArg::RollerSpin => Family::RollerSpin,
+        }),
+        ..TrackerOptions::default()
     }
 }

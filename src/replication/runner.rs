@@ -7,13 +7,13 @@ use rayon::prelude::*;
 
 use super::charts::RunCharts;
 use super::outcome::{RunOutcome, SpeedComparison};
-use super::speed::estimate_speed;
+use super::speed::{estimate_speed, fault_family};
 use super::ReplicationError;
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
 use crate::model::Variant;
 use crate::signal::{analyze, AnalysisOptions, BandSelection};
 use crate::simulation::{channel_index, NoisePlan, PowerTally, Simulation, SimulationSpec};
-use crate::speed::{SpeedProfile, SpeedSpec};
+use crate::speed::{BelowZero, SpeedProfile, SpeedSpec};
 
 /// Whether to draw progress bars.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -168,7 +168,14 @@ fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationErro
     let (profile, speed): (SpeedProfile, Option<SpeedComparison>) = match case.analysis.speed {
         SpeedSource::True => (sim.speed().clone(), None),
         SpeedSource::Estimated => {
-            let est = estimate_speed(&x, fs, &orders, sim.speed(), case.analysis.fit_degree)?;
+            let est = estimate_speed(
+                &x,
+                fs,
+                &orders,
+                sim.speed(),
+                case.analysis.fit_degree,
+                fault_family(spec.fault, spec.variant),
+            )?;
             (est.profile, Some(est.comparison))
         }
     };
@@ -191,8 +198,11 @@ fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationErro
     let refit_analysis = match (case.analysis.refit, &speed) {
         (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {
             let mut refit = spec.clone();
+            // The fit may dip below zero at the run's slow ends: the shaft
+            // is at rest there.
             refit.speed = SpeedSpec::Polynomial {
                 coefficients_rpm: cmp.fit_coefficients_rpm.clone(),
+                below_zero: BelowZero::HoldAtRest,
             };
             let (x2, sim2) = simulate_channel(&refit, case.analysis.channel, bar)?;
             Some(analyze(&x2, fs, sim2.speed(), &orders, &opts)?)

@@ -3,8 +3,9 @@
 use super::outcome::SpeedComparison;
 use super::ReplicationError;
 use crate::bearing::CharacteristicOrders;
+use crate::model::{FaultKind, Variant};
 use crate::speed::SpeedProfile;
-use crate::tracker::{track, TrackerOptions};
+use crate::tracker::{track, Family, TrackerOptions};
 
 /// The scored span: rows where the true speed exceeds this fraction of its
 /// maximum (issue acceptance: "above 20 % of its maximum")…
@@ -42,17 +43,39 @@ pub fn scored_rel_rms(time_s: &[f64], a: &[f64], truth: &[f64], duration_s: f64)
     }
 }
 
-/// Tracks the speed of `x`, fits a polynomial of `fit_degree` if asked, and
-/// scores both against `truth`.
+/// The fault family a simulated record carries, for the tracker's comb.
+///
+/// The paper's speed curves were extracted from seeded-fault records, so the
+/// family is known there, and it must be: in the paper variant the record
+/// holds only the fault's own comb, and the fault families are scale copies
+/// of each other (a BPFI comb at speed s is a 2×BSF comb at 1.731 s), so
+/// the record alone does not fix the speed (`docs/validation_speed.md`).
+/// The roller family is the line the variant produces: BSF under the
+/// paper's literal rule, 2×BSF with physical kinematics (NOTES).
+pub fn fault_family(kind: FaultKind, variant: Variant) -> Option<Family> {
+    match (kind, variant) {
+        (FaultKind::None, _) => None,
+        (FaultKind::Outer, _) => Some(Family::Outer),
+        (FaultKind::Inner, _) => Some(Family::Inner),
+        (FaultKind::Roller, Variant::Paper) => Some(Family::RollerSpin),
+        (FaultKind::Roller, Variant::Consistent) => Some(Family::RollerBothRaces),
+    }
+}
+
+/// Tracks the speed of `x` (scoring only `known_fault`'s comb and the shaft
+/// lines when given), fits a polynomial of `fit_degree` if asked, and scores
+/// both against `truth`.
 pub fn estimate_speed(
     x: &[f64],
     fs_hz: f64,
     orders: &CharacteristicOrders,
     truth: &SpeedProfile,
     fit_degree: Option<usize>,
+    known_fault: Option<Family>,
 ) -> Result<EstimatedSpeed, ReplicationError> {
     let opts = TrackerOptions {
         fit_degree,
+        known_fault,
         ..TrackerOptions::default()
     };
     let est = track(x, fs_hz, orders, &opts)?;

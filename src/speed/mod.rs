@@ -14,7 +14,7 @@ mod tabulated;
 
 pub use eq25::{Eq25, Eq25Variant};
 pub use error::SpeedError;
-pub use polynomial::Polynomial;
+pub use polynomial::{BelowZero, Polynomial};
 pub use sinusoid::Sinusoid;
 pub use spec::SpeedSpec;
 pub use tabulated::Tabulated;

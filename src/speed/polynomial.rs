@@ -17,6 +17,21 @@ const ROOT_SCAN_POINTS_PER_S: f64 = 1000.0;
 /// A polynomial speed profile, clamped at zero where it dips (within
 /// [`NEGATIVE_DIP_TOLERANCE_RPM`]) below it; the angle integrates the clamped
 /// speed exactly.
+/// What a polynomial speed below zero means.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BelowZero {
+    /// An error, unless the dip is within [`NEGATIVE_DIP_TOLERANCE_RPM`]
+    /// (the printed quartics' round-off): a user's curve that reverses the
+    /// shaft is a mistake.
+    #[default]
+    Reject,
+    /// The shaft is at rest there (zero speed, the angle held): a curve
+    /// fitted to a run's slow ends may dip below zero, and the paper's
+    /// loop re-simulates with such a fit.
+    HoldAtRest,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polynomial {
     /// Coefficients, highest power first (the paper's order), rpm/sᵏ.
@@ -38,6 +53,15 @@ impl Polynomial {
     /// Errors if a coefficient is not finite, or if the speed goes below
     /// −[`NEGATIVE_DIP_TOLERANCE_RPM`] anywhere in the span.
     pub fn new(coefficients_rpm: Vec<f64>, span_s: f64) -> Result<Self, SpeedError> {
+        Self::with_policy(coefficients_rpm, span_s, BelowZero::Reject)
+    }
+
+    /// As [`Self::new`], with a chosen meaning for stretches below zero.
+    pub fn with_policy(
+        coefficients_rpm: Vec<f64>,
+        span_s: f64,
+        below_zero: BelowZero,
+    ) -> Result<Self, SpeedError> {
         if coefficients_rpm.is_empty() {
             return Err(SpeedError::Invalid {
                 field: "coefficients_rpm",
@@ -83,7 +107,7 @@ impl Polynomial {
             prev_f = ft;
         }
         boundaries.push(span_s);
-        if lowest.0 < -NEGATIVE_DIP_TOLERANCE_RPM {
+        if below_zero == BelowZero::Reject && lowest.0 < -NEGATIVE_DIP_TOLERANCE_RPM {
             return Err(SpeedError::Negative {
                 time_s: lowest.1,
                 speed_rpm: lowest.0,

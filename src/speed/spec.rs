@@ -3,7 +3,9 @@
 
 use std::path::PathBuf;
 
-use super::{Eq25, Eq25Variant, Polynomial, Sinusoid, SpeedError, SpeedProfile, Tabulated};
+use super::{
+    BelowZero, Eq25, Eq25Variant, Polynomial, Sinusoid, SpeedError, SpeedProfile, Tabulated,
+};
 
 /// A speed profile description, in the paper's units (rpm, s).
 ///
@@ -26,6 +28,10 @@ pub enum SpeedSpec {
     Polynomial {
         /// Coefficients, highest power first, rpm (t in s).
         coefficients_rpm: Vec<f64>,
+        /// What a stretch below zero means (default: an error, beyond the
+        /// round-off dip of the paper's printed quartics).
+        #[serde(default)]
+        below_zero: BelowZero,
     },
     /// Tabulated CSV, `time_s,speed_rpm`.
     Table {
@@ -72,6 +78,7 @@ impl SpeedSpec {
             },
             "poly" => Ok(SpeedSpec::Polynomial {
                 coefficients_rpm: numbers(rest)?,
+                below_zero: BelowZero::Reject,
             }),
             "csv" if !rest.is_empty() => Ok(SpeedSpec::Table {
                 path: PathBuf::from(rest),
@@ -119,9 +126,14 @@ impl SpeedSpec {
                     speed_rpm: *speed_rpm,
                 }
             }
-            SpeedSpec::Polynomial { coefficients_rpm } => {
-                SpeedProfile::Polynomial(Polynomial::new(coefficients_rpm.clone(), duration_s)?)
-            }
+            SpeedSpec::Polynomial {
+                coefficients_rpm,
+                below_zero,
+            } => SpeedProfile::Polynomial(Polynomial::with_policy(
+                coefficients_rpm.clone(),
+                duration_s,
+                *below_zero,
+            )?),
             SpeedSpec::Table { path } => SpeedProfile::Tabulated(Tabulated::from_csv(path)?),
             SpeedSpec::Sinusoid {
                 mean_rpm,
@@ -141,6 +153,7 @@ impl SpeedSpec {
     pub fn paper_outer_quartic() -> Self {
         SpeedSpec::Polynomial {
             coefficients_rpm: vec![-0.002, 0.2535, -11.7572, 232.4658, -2.0618e-4],
+            below_zero: BelowZero::Reject,
         }
     }
 
@@ -148,6 +161,7 @@ impl SpeedSpec {
     pub fn paper_inner_quartic() -> Self {
         SpeedSpec::Polynomial {
             coefficients_rpm: vec![-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4],
+            below_zero: BelowZero::Reject,
         }
     }
 }

@@ -203,3 +203,21 @@ fn spec_text_round_trips_through_toml() {
     assert!(SpeedSpec::parse("warp:9").is_err());
     assert!(SpeedSpec::parse("const:-1").unwrap().build(1.0).is_err());
 }
+
+#[test]
+fn polynomial_below_zero_is_rejected_or_held_at_rest() {
+    // 600·(t − 1) rpm: −600 rpm at t = 0, zero at t = 1 s.
+    let c = vec![600.0, -600.0];
+    assert!(matches!(
+        Polynomial::new(c.clone(), 3.0),
+        Err(SpeedError::Negative { .. })
+    ));
+    let p = SpeedProfile::Polynomial(
+        Polynomial::with_policy(c, 3.0, super::BelowZero::HoldAtRest).unwrap(),
+    );
+    assert_eq!(p.speed_rpm(0.5), 0.0);
+    assert_eq!(p.revolutions(1.0), 0.0);
+    // ∫₁³ 600(t − 1)/60 dt = 10·(3 − 1)²/2 = 20 revolutions, exactly.
+    assert!((p.revolutions(3.0) - 20.0).abs() < 1e-12);
+    assert!((p.speed_rpm(2.0) - 600.0).abs() < 1e-12);
+}
