@@ -19,7 +19,7 @@ pub enum Command {
     /// Characteristic fault orders (per shaft revolution) of a bearing.
     Orders(OrdersArgs),
     /// Order-ratio spectrum of a recording and a fault verdict.
-    Analyze(AnalyzeArgs),
+    Analyze(Box<AnalyzeArgs>),
     /// Simulate the 12-DOF bearing model and write its vibration (WAV or CSV)
     /// with a JSON ground-truth sidecar.
     Simulate(Box<SimulateArgs>),
