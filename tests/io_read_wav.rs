@@ -191,3 +191,37 @@ fn unknown_extensions_are_refused() {
         check_message(&err, p);
     }
 }
+
+/// A simulated WAV's channels go by the names in its JSON sidecar
+/// (`sim.wav` → `sim.json`), with their units; without one, by index only.
+#[test]
+fn channel_names_come_from_the_sidecar() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = dir.path().join("sim.wav");
+    let mut sink = WavSink::create(&wav, 1000, 2).unwrap();
+    for i in 0..8 {
+        sink.write_frame(&[i as f32, -(i as f32)]).unwrap();
+    }
+    sink.finish().unwrap();
+    let no_sidecar = read_recording(&wav, &opts(Some("left"), None, None)).unwrap_err();
+    assert!(
+        no_sidecar.to_string().contains("no sidecar"),
+        "{no_sidecar}"
+    );
+    std::fs::write(
+        dir.path().join("sim.json"),
+        r#"{"fs_hz": 1000.0, "channels": [{"name": "right_y_m_s2", "unit": "m/s^2"},
+            {"name": "left_y_m_s2", "unit": "m/s^2"}]}"#,
+    )
+    .unwrap();
+    assert_eq!(
+        list_channels(&wav, &ReadOptions::default()).unwrap(),
+        ["right_y_m_s2", "left_y_m_s2"]
+    );
+    let r = read_recording(&wav, &opts(Some("left_y_m_s2"), None, None)).unwrap();
+    assert_eq!(r.samples[3], -3.0);
+    assert_eq!(r.channel, "left_y_m_s2");
+    assert_eq!(r.unit.as_deref(), Some("m/s^2"));
+    let unknown = read_recording(&wav, &opts(Some("left"), None, None)).unwrap_err();
+    assert!(unknown.to_string().contains("left_y_m_s2"), "{unknown}");
+}

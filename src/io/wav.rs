@@ -36,8 +36,36 @@ fn wav_error(path: &Path, e: hound::Error) -> RecordingError {
     }
 }
 
-fn names(channels: u16) -> Vec<String> {
-    (0..channels).map(|c| c.to_string()).collect()
+/// Names and units of a WAV's channels from the JSON sidecar `axlebox
+/// simulate` writes beside it (`sim.wav` → `sim.json`, its `channels` list),
+/// if there is one with exactly one entry per channel. A missing or
+/// unreadable sidecar only means the channels go by index.
+fn sidecar_channels(path: &Path, channels: u16) -> Option<Vec<(String, Option<String>)>> {
+    #[derive(serde::Deserialize)]
+    struct Channel {
+        name: String,
+        unit: Option<String>,
+    }
+    #[derive(serde::Deserialize)]
+    struct Sidecar {
+        channels: Vec<Channel>,
+    }
+    let text = std::fs::read_to_string(path.with_extension("json")).ok()?;
+    let sidecar: Sidecar = serde_json::from_str(&text).ok()?;
+    (sidecar.channels.len() == usize::from(channels)).then(|| {
+        sidecar
+            .channels
+            .into_iter()
+            .map(|c| (c.name, c.unit))
+            .collect()
+    })
+}
+
+fn names(path: &Path, channels: u16) -> Vec<String> {
+    match sidecar_channels(path, channels) {
+        Some(named) => named.into_iter().map(|(n, _)| n).collect(),
+        None => (0..channels).map(|c| c.to_string()).collect(),
+    }
 }
 
 fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
@@ -50,7 +78,7 @@ fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> 
 /// Channel indices `0..n` as text.
 pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, RecordingError> {
     check_options(path, opts)?;
-    Ok(names(open(path)?.spec().channels))
+    Ok(names(path, open(path)?.spec().channels))
 }
 
 /// Read the selected channel (default 0), streaming the interleaved data.
@@ -59,14 +87,31 @@ pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, Recordi
     let mut reader = open(path)?;
     let spec = reader.spec();
     let n_channels = usize::from(spec.channels);
+    let named = sidecar_channels(path, spec.channels);
+    let by_name = |n: &str| named.as_ref()?.iter().position(|(name, _)| name == n);
     let channel = match &opts.channel {
         None => 0,
         Some(ChannelSelector::Index(i)) if *i < n_channels => *i,
+        Some(ChannelSelector::Name(n)) if by_name(n).is_some() => by_name(n).unwrap_or(0),
         Some(sel) => {
             return Err(RecordingError::UnknownChannel {
                 path: path.to_path_buf(),
                 requested: sel.to_string(),
-                available: format!("0..={} (WAV channels have no names)", n_channels - 1),
+                available: match &named {
+                    Some(list) => format!(
+                        "0..={} or {}",
+                        n_channels - 1,
+                        list.iter()
+                            .map(|(n, _)| n.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                    None => format!(
+                        "0..={} (no sidecar {} names them)",
+                        n_channels - 1,
+                        path.with_extension("json").display()
+                    ),
+                },
             })
         }
     };
@@ -138,12 +183,16 @@ pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, Recordi
         // only in corner cases; make sure no frame went missing.
         return Err(truncated(samples.len() * n_channels));
     }
+    let (channel_name, unit) = match named {
+        Some(mut list) => list.swap_remove(channel),
+        None => (channel.to_string(), None),
+    };
     Ok(Recording {
         path: path.to_path_buf(),
-        channel: channel.to_string(),
+        channel: channel_name,
         fs_hz,
         samples,
-        unit: None,
+        unit,
     })
 }
 
