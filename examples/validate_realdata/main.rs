@@ -112,9 +112,32 @@ fn main() -> std::process::ExitCode {
             }
         }
         let req = if o.required() { "required" } else { "reported" };
+        // The same file with no speed given: the tracker's estimate (the
+        // default of `axlebox analyze`), its error against the stated rpm,
+        // and the verdict and main-line error it leads to.
+        let (est_rpm, est_err, est_verdict) = match realdata::run_estimated(&dir, case) {
+            Ok(e) => {
+                let mid = 0.5 * (e.speed_range_rpm.0 + e.speed_range_rpm.1);
+                let line = e
+                    .faults
+                    .iter()
+                    .find(|f| f.kind == case.expected)
+                    .map(|f| &f.harmonics[usize::from(case.expected.name() == "roller")]);
+                (
+                    format!("{:.0}–{:.0}", e.speed_range_rpm.0, e.speed_range_rpm.1),
+                    format!("{:+.2} %", 100.0 * (mid / case.rpm - 1.0)),
+                    format!(
+                        "{} ({})",
+                        e.diagnosis.kind.name(),
+                        line.map_or("–".into(), |h| format!("{:+.3} %", 100.0 * h.rel_error))
+                    ),
+                )
+            }
+            Err(err) => (format!("no estimate: {err}"), "–".into(), "–".into()),
+        };
         let _ = writeln!(
             table,
-            "| {} | {name} | {} | {:.0} | {env} | {} | {verdict} | {conf} | {line} | {err} | {snr} | {band} | {kurt} | {ok} ({req}) |",
+            "| {} | {name} | {} | {:.0} | {env} | {} | {verdict} | {conf} | {line} | {err} | {snr} | {band} | {kurt} | {ok} ({req}) | {est_rpm} | {est_err} | {est_verdict} |",
             case.set,
             case.fault,
             case.rpm,
@@ -137,12 +160,18 @@ fn main() -> std::process::ExitCode {
          - *line*: the expected family's main line (1×, or 2×BSF for a ball fault), its \
          order error against the manifest's theoretical order and its SNR over the \
          local floor.\n\
-         - *kurt.*: impulsiveness of the z-scored band envelope (verdict gate ≥ 2).\n\n",
+         - *kurt.*: impulsiveness of the z-scored band envelope (verdict gate ≥ 2).\n\
+         - *tacholess*: the same file with no speed given, as `axlebox analyze` runs it \
+         by default: the tracker's speed range (default 60–6000 rpm search, no fault \
+         family given), the error of its mid-range against the stated rpm, and the \
+         verdict (main-line error) with that speed. MFPT's 1500 rpm is nominal: its raw \
+         spectra put the shaft at 1485–1492 rpm (`docs/validation_speed.md`, which also \
+         gates the tracker on these files).\n\n",
     );
     let _ = writeln!(doc, "**{passed} of {required} required files pass.**\n");
     doc.push_str(
-        "| set | file | fault | rpm | env | expected | verdict | confidence | line | order error | SNR dB | band Hz | kurt. | pass |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| set | file | fault | rpm | env | expected | verdict | confidence | line | order error | SNR dB | band Hz | kurt. | pass | tacholess rpm | vs stated | tacholess verdict |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     doc.push_str(&table);
     if !notes.is_empty() {
