@@ -158,14 +158,9 @@ fn ims_ascii_snapshot_reads_as_eight_channels() {
     assert_eq!(ims.len(), 8);
     let raws: BTreeSet<&PathBuf> = ims.iter().map(|r| &r.raw).collect();
     assert_eq!(raws.len(), 1);
-    // The snapshot is named by its timestamp (no extension); the reader
-    // picks formats by extension, so it is linked under a `.txt` name.
-    let dir = tempfile::tempdir().unwrap();
-    let link = dir.path().join("ims_snapshot.txt");
-    std::os::unix::fs::symlink(ims[0].raw.as_path(), &link).unwrap();
-    let err = read_recording(ims[0].raw.as_path(), &ReadOptions::default()).unwrap_err();
-    assert!(matches!(err, RecordingError::UnknownFormat { .. }), "{err}");
-
+    // The snapshot is named by its timestamp (no extension we know): the
+    // reader recognises it as text by its content.
+    let link = ims[0].raw.clone();
     let channels = list_channels(&link, &ReadOptions::default()).unwrap();
     assert_eq!(channels, ["0", "1", "2", "3", "4", "5", "6", "7"]);
     for row in ims {
