@@ -5,11 +5,11 @@
 #[path = "../examples/validate_realdata/realdata.rs"]
 mod realdata;
 
-/// The one required file whose line lies outside 1 % of theory: MFPT
-/// OuterRaceFault_vload_1 shows BPFO at −1.29 % with 2× and 3× at exactly
-/// −1.29 % too, i.e. the shaft ran ≈ 1.3 % below its nominal 25 Hz (or the
-/// rollers slipped that much); the line itself is located to < 0.01 %.
-/// Its verdict is still required to be right.
+/// The one required file whose line lies outside 1 % of theory at its
+/// stated rpm: MFPT OuterRaceFault_vload_1 shows BPFO at −1.29 % with 2× and
+/// 3× at exactly −1.29 % too. Its 1500 rpm is nominal ("25 Hz input
+/// shaft"): the recording's own shaft line is at ≈ 1490 rpm, and against
+/// that speed the line must be within 1 % like every other file.
 const OFF_NOMINAL_SPEED: &[&str] = &["OuterRaceFault_vload_1.wav"];
 
 #[test]
@@ -33,10 +33,26 @@ fn clearly_visible_faults_get_the_right_verdict_within_one_percent() {
             .iter()
             .any(|n| case.converted.ends_with(n))
         {
+            let rpm = realdata::measured_shaft_rpm(&dir, case).unwrap();
+            let measured = realdata::Case {
+                rpm,
+                ..case.clone()
+            };
+            let m = realdata::run(&dir, &measured);
+            assert_eq!(m.found(), Some(case.expected), "{}", case.converted);
+            let (_, err_measured, _) = m.main_line().unwrap();
             println!(
-                "{}: main line {:+.3} % (off-nominal speed)",
+                "{}: main line {:+.3} % at the nominal {} rpm, {:+.3} % at the \
+                 recording's own shaft line, {rpm:.1} rpm",
                 case.converted,
-                100.0 * err
+                100.0 * err,
+                case.rpm,
+                100.0 * err_measured
+            );
+            assert!(
+                err_measured.abs() <= realdata::CLEAR_ORDER_REL_TOL,
+                "{}: {err_measured} at {rpm} rpm",
+                case.converted
             );
             continue;
         }

@@ -101,10 +101,36 @@ fn main() -> std::process::ExitCode {
                             }
                             Err(err) => format!(" Speed estimation failed: {err}."),
                         };
+                        // The speed the recording itself shows (its shaft
+                        // line), for files whose stated rpm is nominal.
+                        let measured = match realdata::measured_shaft_rpm(&dir, case) {
+                            Ok(rpm) => {
+                                let m = realdata::run(
+                                    &dir,
+                                    &realdata::Case {
+                                        rpm,
+                                        ..case.clone()
+                                    },
+                                );
+                                match m.main_line() {
+                                    Some((_, e, _)) => format!(
+                                        " At the recording's own shaft line, {rpm:.1} rpm \
+                                         (raw-spectrum peak within ±3 % of the stated rate), \
+                                         the verdict is {} and the 1× error {:+.3} %: within \
+                                         the 1 % bound, which `tests/analyze_realdata.rs` \
+                                         gates.",
+                                        m.found().map_or("–", |k| k.name()),
+                                        100.0 * e
+                                    ),
+                                    None => String::new(),
+                                }
+                            }
+                            Err(err) => format!(" Shaft line not measured: {err}."),
+                        };
                         let _ = writeln!(
                             notes,
                             "- {name}: right verdict, but its lines sit at {} of theory: \
-                             {why}.{estimated}",
+                             {why}.{measured}{estimated}",
                             errs.join(", "),
                         );
                     }

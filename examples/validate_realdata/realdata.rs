@@ -224,3 +224,52 @@ pub fn run_estimated(dir: &Path, case: &Case) -> Result<Analysis, String> {
     )
     .map_err(|e| e.to_string())
 }
+
+/// Search half-width around the stated shaft rate for its spectral line.
+const SHAFT_SEARCH_FRACTION: f64 = 0.03;
+/// Frequency points of that search: 0.001 % of the rate apart, far finer
+/// than the 1/T resolution (0.33 Hz for MFPT's 3 s), so the peak's position
+/// is that of the windowed line, not of a bin.
+const SHAFT_SEARCH_POINTS: usize = 601;
+
+/// The shaft speed a recording itself shows, rpm: the peak of its
+/// Hann-windowed spectrum within ±3 % of the stated rate (a direct DFT on
+/// a fine grid). For MFPT, whose 1500 rpm is nominal ("25 Hz input
+/// shaft"), this is the best knowledge of the speed the file has.
+pub fn measured_shaft_rpm(dir: &Path, case: &Case) -> Result<f64, String> {
+    let rec = read_recording(&dir.join(&case.converted), &ReadOptions::default())
+        .map_err(|e| e.to_string())?;
+    let n = rec.samples.len();
+    let mean = rec.samples.iter().sum::<f64>() / n as f64;
+    let windowed: Vec<f64> = rec
+        .samples
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let w = 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / (n - 1) as f64).cos();
+            (x - mean) * w
+        })
+        .collect();
+    let f0 = case.rpm / 60.0;
+    let mut best = (0.0, f0);
+    for k in 0..SHAFT_SEARCH_POINTS {
+        let f = f0 * (1.0 - SHAFT_SEARCH_FRACTION)
+            + f0 * 2.0 * SHAFT_SEARCH_FRACTION * k as f64 / (SHAFT_SEARCH_POINTS - 1) as f64;
+        // Rotate a unit phasor instead of calling sin/cos per sample.
+        let (s, c) = (std::f64::consts::TAU * f / rec.fs_hz).sin_cos();
+        let (mut pr, mut pi) = (1.0f64, 0.0f64);
+        let (mut re, mut im) = (0.0, 0.0);
+        for &x in &windowed {
+            re += x * pr;
+            im -= x * pi;
+            let next = pr * c - pi * s;
+            pi = pr * s + pi * c;
+            pr = next;
+        }
+        let power = re * re + im * im;
+        if power > best.0 {
+            best = (power, f);
+        }
+    }
+    Ok(best.1 * 60.0)
+}
