@@ -3,7 +3,8 @@
 use std::time::Instant;
 
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
 
 use super::charts::RunCharts;
 use super::outcome::{RunOutcome, SpeedComparison};
@@ -40,6 +41,22 @@ struct Task<'a> {
     fault_size_mm: f64,
 }
 
+impl Task<'_> {
+    /// Rough CPU cost, s, only to order the queue: per simulation
+    /// 0.3 s per simulated second (integrator steps) plus 0.6 µs per output
+    /// sample (the per-sample RHS, the analysis), fitted to this machine's
+    /// runs (a 7.5 s run at 512 kHz ≈ 4.5 s, a 60 s run at 51.2 kHz with its
+    /// re-simulation ≈ 35 s). A re-simulated case counts twice.
+    fn cost(&self) -> f64 {
+        let sim = &self.case.simulation;
+        let sims = match self.case.analysis.refit {
+            Refit::ResimulateWithFit => 2.0,
+            _ => 1.0,
+        };
+        sims * (0.3 * sim.duration_s + 0.6e-6 * sim.duration_s * sim.fs_hz)
+    }
+}
+
 /// Runs every run of every case, in parallel, and returns them grouped by
 /// case in input order.
 pub fn run_all(
@@ -74,26 +91,40 @@ pub fn run_all(
         .map_err(|e| {
             ReplicationError::Usage(format!("cannot start {} worker threads: {e}", opts.jobs))
         })?;
-    let results: Vec<Result<RunOutcome, ReplicationError>> = pool.install(|| {
-        tasks
-            .par_iter()
-            .map(|task| {
-                let bar = multi.insert_before(&overall, ProgressBar::new(0));
-                bar.set_style(
-                    ProgressStyle::with_template("{prefix:>24} {bar:30} {percent:>3}%")
-                        .expect("static template"),
-                );
-                bar.set_prefix(format!(
-                    "{} {:?} {} mm",
-                    task.case.id, task.variant, task.fault_size_mm
-                ));
-                let out = run_one(task, &bar);
-                bar.finish_and_clear();
-                multi.remove(&bar);
-                overall.inc(1);
-                out
-            })
-            .collect()
+    // Longest first from one shared queue (LPT scheduling): the 60 s runs
+    // start at once instead of being left for last behind a split of the
+    // list, so the workers finish together.
+    let mut order: Vec<usize> = (0..tasks.len()).collect();
+    order.sort_by(|&a, &b| tasks[b].cost().total_cmp(&tasks[a].cost()));
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<Option<Result<RunOutcome, ReplicationError>>>> =
+        tasks.iter().map(|_| Mutex::new(None)).collect();
+    pool.install(|| {
+        rayon::broadcast(|_| loop {
+            let Some(&i) = order.get(next.fetch_add(1, Ordering::Relaxed)) else {
+                break;
+            };
+            let task = &tasks[i];
+            let bar = multi.insert_before(&overall, ProgressBar::new(0));
+            bar.set_style(
+                ProgressStyle::with_template("{prefix:>24} {bar:30} {percent:>3}%")
+                    .expect("static template"),
+            );
+            bar.set_prefix(format!(
+                "{} {:?} {} mm",
+                task.case.id, task.variant, task.fault_size_mm
+            ));
+            let out = run_one(task, &bar);
+            bar.finish_and_clear();
+            multi.remove(&bar);
+            overall.inc(1);
+            *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(out);
+        })
+    });
+    let results = slots.into_iter().map(|slot| {
+        slot.into_inner()
+            .unwrap_or_else(|e| e.into_inner())
+            .expect("every task ran")
     });
     overall.finish_and_clear();
     let mut grouped: Vec<Vec<RunOutcome>> = cases.iter().map(|_| Vec::new()).collect();
