@@ -100,25 +100,24 @@ pub fn run_all(
     let slots: Vec<Mutex<Option<Result<RunOutcome, ReplicationError>>>> =
         tasks.iter().map(|_| Mutex::new(None)).collect();
     pool.install(|| {
-        rayon::broadcast(|_| loop {
-            let Some(&i) = order.get(next.fetch_add(1, Ordering::Relaxed)) else {
-                break;
-            };
-            let task = &tasks[i];
-            let bar = multi.insert_before(&overall, ProgressBar::new(0));
-            bar.set_style(
-                ProgressStyle::with_template("{prefix:>24} {bar:30} {percent:>3}%")
-                    .expect("static template"),
-            );
-            bar.set_prefix(format!(
-                "{} {:?} {} mm",
-                task.case.id, task.variant, task.fault_size_mm
-            ));
-            let out = run_one(task, &bar);
-            bar.finish_and_clear();
-            multi.remove(&bar);
-            overall.inc(1);
-            *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(out);
+        rayon::broadcast(|_| {
+            while let Some(&i) = order.get(next.fetch_add(1, Ordering::Relaxed)) {
+                let task = &tasks[i];
+                let bar = multi.insert_before(&overall, ProgressBar::new(0));
+                bar.set_style(
+                    ProgressStyle::with_template("{prefix:>24} {bar:30} {percent:>3}%")
+                        .expect("static template"),
+                );
+                bar.set_prefix(format!(
+                    "{} {:?} {} mm",
+                    task.case.id, task.variant, task.fault_size_mm
+                ));
+                let out = run_one(task, &bar);
+                bar.finish_and_clear();
+                multi.remove(&bar);
+                overall.inc(1);
+                *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(out);
+            }
         })
     });
     let results = slots.into_iter().map(|slot| {
