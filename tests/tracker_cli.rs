@@ -21,16 +21,23 @@ fn write_wav(path: &Path, x: &[f64]) {
     sink.finish().unwrap();
 }
 
-#[test]
-fn speed_writes_csv_json_and_report() {
-    let dir = tempfile::tempdir().unwrap();
+/// An outer-fault record on a 900 → 1800 rpm ramp over 6 s, as `run.wav`
+/// in `dir`; returns its path and duration, s.
+fn ramp_record(dir: &Path) -> (std::path::PathBuf, f64) {
     let o = Preset::CrhAxlebox.geometry().orders();
     let duration = 6.0;
     let profile =
         SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration], vec![900.0, 1800.0]).unwrap());
     let r = Recipe::new(profile, duration, o.bpfo);
-    let wav = dir.path().join("run.wav");
+    let wav = dir.join("run.wav");
     write_wav(&wav, &r.samples());
+    (wav, duration)
+}
+
+#[test]
+fn speed_writes_csv_json_and_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let (wav, duration) = ramp_record(dir.path());
     let truth = dir.path().join("truth.csv");
     std::fs::write(&truth, "time_s,speed_rpm\n0,900\n6,1800\n").unwrap();
     let csv = dir.path().join("speed.csv");
@@ -108,13 +115,7 @@ fn bad_range_is_a_usage_error() {
 #[test]
 fn analyze_estimates_speed_with_the_tracker_flags() {
     let dir = tempfile::tempdir().unwrap();
-    let o = Preset::CrhAxlebox.geometry().orders();
-    let duration = 6.0;
-    let profile =
-        SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration], vec![900.0, 1800.0]).unwrap());
-    let r = Recipe::new(profile, duration, o.bpfo);
-    let wav = dir.path().join("run.wav");
-    write_wav(&wav, &r.samples());
+    let (wav, _) = ramp_record(dir.path());
     let json = dir.path().join("a.json");
     Command::cargo_bin("axlebox")
         .unwrap()

@@ -88,12 +88,17 @@ pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, Recordi
     let spec = reader.spec();
     let n_channels = usize::from(spec.channels);
     let named = sidecar_channels(path, spec.channels);
-    let by_name = |n: &str| named.as_ref()?.iter().position(|(name, _)| name == n);
-    let channel = match &opts.channel {
-        None => 0,
-        Some(ChannelSelector::Index(i)) if *i < n_channels => *i,
-        Some(ChannelSelector::Name(n)) if by_name(n).is_some() => by_name(n).unwrap_or(0),
-        Some(sel) => {
+    let by_name = match &opts.channel {
+        Some(ChannelSelector::Name(n)) => named
+            .as_ref()
+            .and_then(|list| list.iter().position(|(name, _)| name == n)),
+        _ => None,
+    };
+    let channel = match (&opts.channel, by_name) {
+        (None, _) => 0,
+        (Some(ChannelSelector::Index(i)), _) if *i < n_channels => *i,
+        (Some(ChannelSelector::Name(_)), Some(i)) => i,
+        (Some(sel), _) => {
             return Err(RecordingError::UnknownChannel {
                 path: path.to_path_buf(),
                 requested: sel.to_string(),

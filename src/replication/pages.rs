@@ -100,40 +100,28 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         .iter()
         .map(|d| format!("{:?}", d.variant).to_lowercase())
         .collect();
-    let upper: Vec<SweepSeries> = data
-        .iter()
-        .zip(&names)
-        .enumerate()
-        .map(|(i, (d, n))| SweepSeries {
-            name: n,
-            x: &d.size_mm,
-            y: &d.acsf,
-            marker: if i == 0 {
-                Marker::Circle
-            } else {
-                Marker::Square
-            },
-            stroke: Stroke::Solid,
-            colour: i + 1,
-        })
-        .collect();
-    let lower: Vec<SweepSeries> = data
-        .iter()
-        .zip(&names)
-        .enumerate()
-        .map(|(i, (d, n))| SweepSeries {
-            name: n,
-            x: &d.size_mm,
-            y: &d.peak_m_s2,
-            marker: if i == 0 {
-                Marker::Circle
-            } else {
-                Marker::Square
-            },
-            stroke: Stroke::Dashed,
-            colour: i + 1,
-        })
-        .collect();
+    // One series per variant: circles for the first, squares for the next;
+    // ACSF solid above, peak acceleration dashed below.
+    let series = |y: fn(&SweepData) -> &[f64], stroke: Stroke| -> Vec<SweepSeries> {
+        data.iter()
+            .zip(&names)
+            .enumerate()
+            .map(|(i, (d, n))| SweepSeries {
+                name: n,
+                x: &d.size_mm,
+                y: y(d),
+                marker: if i == 0 {
+                    Marker::Circle
+                } else {
+                    Marker::Square
+                },
+                stroke,
+                colour: i + 1,
+            })
+            .collect()
+    };
+    let upper = series(|d| &d.acsf, Stroke::Solid);
+    let lower = series(|d| &d.peak_m_s2, Stroke::Dashed);
     let png = sweep(
         &SweepChart {
             frame: Frame::new(

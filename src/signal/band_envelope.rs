@@ -17,14 +17,8 @@
 //!   3rd ed., Sec. 12.4 (Hilbert transform relations, the discrete Hilbert
 //!   transformer).
 
-use super::fft::{smooth_len, Planner};
-use super::fir::BandPass;
-
-/// Block length over filter length for the overlap-save blocks (as
-/// [`BandPass::apply`]).
-const BLOCK_TAPS_FACTOR: usize = 8;
-/// Shortest block, samples.
-const MIN_BLOCK: usize = 4096;
+use super::fft::Planner;
+use super::fir::{overlap_save, BandPass};
 
 /// A band's squared envelope and level.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,69 +38,20 @@ pub fn band_envelope(
     kept: &[(usize, usize)],
     planner: &mut Planner,
 ) -> BandEnvelope {
-    let l = band.taps.len();
-    let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
-    let hop = n_fft - (l - 1);
-    let h = planner.real_spectrum(&band.taps, n_fft);
-    let hq = planner.real_spectrum(&band.quadrature_taps(fs_hz), n_fft);
-    let fwd = planner.forward_real(n_fft);
-    let inv = planner.inverse_real(n_fft);
-    let mut frame = fwd.make_input_vec();
-    let mut spec = fwd.make_output_vec();
-    let mut spec_i = fwd.make_output_vec();
-    let mut spec_q = fwd.make_output_vec();
-    let mut out_i = inv.make_output_vec();
-    let mut out_q = inv.make_output_vec();
-    let delay = (l - 1) / 2;
-    let scale = 1.0 / n_fft as f64;
+    let quadrature = band.quadrature_taps(fs_hz);
     let mut se = vec![0.0; x.len()];
     let (mut power, mut count) = (0.0, 0usize);
     let mut span = 0;
-    let total = x.len() + delay;
-    let mut m0 = 0usize;
-    while m0 < total {
-        for (i, v) in frame.iter_mut().enumerate() {
-            let idx = m0 as isize - (l as isize - 1) + i as isize;
-            *v = if idx >= 0 && (idx as usize) < x.len() {
-                x[idx as usize]
-            } else {
-                0.0
-            };
+    overlap_save([&band.taps, &quadrature], x, planner, |n, [yi, yq]| {
+        se[n] = yi * yi + yq * yq;
+        while span < kept.len() && kept[span].1 <= n {
+            span += 1;
         }
-        fwd.process(&mut frame, &mut spec)
-            .expect("buffer lengths come from the plan");
-        for k in 0..spec.len() {
-            spec_i[k] = spec[k] * h[k];
-            spec_q[k] = spec[k] * hq[k];
+        if span < kept.len() && kept[span].0 <= n {
+            power += yi * yi;
+            count += 1;
         }
-        for s in [&mut spec_i, &mut spec_q] {
-            s[0].im = 0.0;
-            if n_fft.is_multiple_of(2) {
-                s[n_fft / 2].im = 0.0;
-            }
-        }
-        inv.process(&mut spec_i, &mut out_i)
-            .expect("buffer lengths come from the plan");
-        inv.process(&mut spec_q, &mut out_q)
-            .expect("buffer lengths come from the plan");
-        for j in 0..hop {
-            let m = m0 + j;
-            if m < delay || m - delay >= x.len() {
-                continue;
-            }
-            let n = m - delay;
-            let (yi, yq) = (out_i[l - 1 + j] * scale, out_q[l - 1 + j] * scale);
-            se[n] = yi * yi + yq * yq;
-            while span < kept.len() && kept[span].1 <= n {
-                span += 1;
-            }
-            if span < kept.len() && kept[span].0 <= n {
-                power += yi * yi;
-                count += 1;
-            }
-        }
-        m0 += hop;
-    }
+    });
     BandEnvelope {
         squared_envelope: se,
         band_rms: (power / count.max(1) as f64).sqrt(),

@@ -184,21 +184,37 @@ impl BandPass {
 }
 
 /// An odd-length linear-phase filter applied without delay (SciPy's
-/// `convolve(x, h, mode="same")`): linear convolution by overlap-save in FFT
-/// blocks of [`BLOCK_TAPS_FACTOR`]·taps (≥ [`MIN_BLOCK`]) points, so the
-/// work and memory are block-sized whatever the record length.
+/// `convolve(x, h, mode="same")`), by [`overlap_save`].
 pub fn convolve_same(taps: &[f64], x: &[f64], planner: &mut Planner) -> Vec<f64> {
-    let l = taps.len();
+    let mut y = vec![0.0; x.len()];
+    overlap_save([taps], x, planner, |n, [v]| y[n] = v);
+    y
+}
+
+/// Applies `K` odd-length filters of one length to `x` without delay and
+/// hands `sink(n, [y_0[n], …, y_{K−1}[n]])` every output sample in order:
+/// linear convolution by overlap-save in FFT blocks of
+/// [`BLOCK_TAPS_FACTOR`]·taps (≥ [`MIN_BLOCK`]) points, one forward FFT per
+/// block shared by all filters, so work and memory are block-sized whatever
+/// the record length.
+pub(crate) fn overlap_save<const K: usize>(
+    filters: [&[f64]; K],
+    x: &[f64],
+    planner: &mut Planner,
+    mut sink: impl FnMut(usize, [f64; K]),
+) {
+    let l = filters[0].len();
+    debug_assert!(filters.iter().all(|f| f.len() == l));
     let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
     let hop = n_fft - (l - 1);
-    let h = planner.real_spectrum(taps, n_fft);
+    let spectra = filters.map(|f| planner.real_spectrum(f, n_fft));
     let fwd = planner.forward_real(n_fft);
     let inv = planner.inverse_real(n_fft);
     let mut frame = fwd.make_input_vec();
     let mut spec = fwd.make_output_vec();
-    let mut out_frame = inv.make_output_vec();
+    let mut product = fwd.make_output_vec();
+    let mut outs: [Vec<f64>; K] = std::array::from_fn(|_| inv.make_output_vec());
     let delay = (l - 1) / 2;
-    let mut y = vec![0.0; x.len()];
     let scale = 1.0 / n_fft as f64;
     // Full convolution output index m = n + delay; block b yields
     // m ∈ [b·hop, b·hop + hop), from inputs [b·hop − (l − 1), b·hop + hop).
@@ -215,24 +231,28 @@ pub fn convolve_same(taps: &[f64], x: &[f64], planner: &mut Planner) -> Vec<f64>
         }
         fwd.process(&mut frame, &mut spec)
             .expect("buffer lengths come from the plan");
-        for (s, hk) in spec.iter_mut().zip(&h) {
-            *s *= *hk;
+        for (h, out) in spectra.iter().zip(outs.iter_mut()) {
+            for ((p, s), hk) in product.iter_mut().zip(&spec).zip(h) {
+                *p = s * hk;
+            }
+            product[0].im = 0.0;
+            if n_fft.is_multiple_of(2) {
+                product[n_fft / 2].im = 0.0;
+            }
+            inv.process(&mut product, out)
+                .expect("buffer lengths come from the plan");
         }
-        spec[0].im = 0.0;
-        if n_fft.is_multiple_of(2) {
-            spec[n_fft / 2].im = 0.0;
-        }
-        inv.process(&mut spec, &mut out_frame)
-            .expect("buffer lengths come from the plan");
         for j in 0..hop {
             let m = m0 + j;
             if m >= delay && m - delay < x.len() {
-                y[m - delay] = out_frame[l - 1 + j] * scale;
+                sink(
+                    m - delay,
+                    std::array::from_fn(|k| outs[k][l - 1 + j] * scale),
+                );
             }
         }
         m0 += hop;
     }
-    y
 }
 
 /// Taps of the low-pass with a flat pass band to `pass_hz` and a raised-
