@@ -148,12 +148,13 @@ fn paper_outer_quartic() {
     check_known("exp-outer-quartic.toml", Variant::Paper, Family::Outer);
 }
 
-/// Fails at present: with the family fixed to BPFI, the consistent
-/// variant's strong shaft-rate modulation puts envelope lines at 1×, 2×,
-/// 3× the shaft, which are the BPFI comb of a speed 9.92 × lower; the
-/// ridge follows that reading (90 % error, fitted quartic ≈ truth / 10).
+/// The consistent variant's inner fault turns with the shaft: its strong
+/// shaft-rate modulation puts envelope lines at 1×, 2×, 3× the shaft, which
+/// are the BPFI comb of a speed 9.92 × lower. The ±1× sidebands around the
+/// BPFI harmonics tie those lines to the true speed (before the comb
+/// scored them, the ridge followed the slow reading: 90 % error).
 #[test]
-#[ignore = "simulates 60 s of the model; FAILS (sub-harmonic lock at speed / BPFI), see the doc comment"]
+#[ignore = "simulates 60 s of the model (about a minute of CPU)"]
 fn consistent_inner_quartic() {
     check_known("exp-inner-quartic.toml", Variant::Consistent, Family::Inner);
 }

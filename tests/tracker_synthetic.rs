@@ -144,3 +144,41 @@ fn papers_inner_quartic_rise_hold_fall_60_s() {
     let t = check("quartic / inner", &r, &opts);
     check_fit("quartic / inner", &t, &r);
 }
+
+/// The consistent model's inner fault, in synthetic form: impacts deeply
+/// modulated once per revolution (the fault turning through the load zone)
+/// and no shaft line in the raw signal. The envelope's strongest lines are
+/// then the modulation's 1×, 2×, 3× shaft, which are also the BPFI comb of
+/// a speed BPFI times lower; only the ±1× sidebands around the BPFI
+/// harmonics tie them to the true speed (docs/validation_speed.md).
+#[test]
+fn deeply_modulated_inner_fault_without_shaft_lines() {
+    let o = Preset::CrhAxlebox.geometry().orders();
+    let profile = SpeedProfile::Polynomial(
+        Polynomial::new(vec![-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4], 60.0).unwrap(),
+    );
+    let mut r = Recipe::new(profile, 60.0, o.bpfi);
+    r.modulation = Some((1.0, 0.9));
+    r.shaft_amplitude = 0.0;
+    r.seed = 6;
+    let opts = TrackerOptions {
+        fit_degree: Some(4),
+        known_fault: Some(axlebox::tracker::Family::Inner),
+        ..TrackerOptions::default()
+    };
+    let t = check("quartic / inner, deep modulation", &r, &opts);
+    check_fit("quartic / inner, deep modulation", &t, &r);
+    // The speed is above --min-rpm over 97 % of the record, and the
+    // sidebands and envelope shaft lines vouch for it there: without them
+    // only 25 % of the rows came out confident (the rest flagged).
+    assert!(
+        t.confident_fraction() >= MIN_CONFIDENT_DEEP_MODULATION,
+        "confident {:.1} %",
+        100.0 * t.confident_fraction()
+    );
+}
+
+/// Share of rows that must be confident on the deeply modulated inner
+/// record: half, well below the 89 % the comb reaches and well above the
+/// 25 % it reached when the envelope's shaft lines needed raw ones.
+const MIN_CONFIDENT_DEEP_MODULATION: f64 = 0.5;

@@ -11,16 +11,25 @@
 //! shaft lines exactly. Only the shaft lines tell the scale copies apart.
 //! The likelihood of a candidate is therefore
 //!
-//! raw shaft score + min(envelope shaft evidence, raw shaft score⁺)
-//! + the best single fault family's score,
+//! raw shaft score + max over fault families f of
+//! [ score(f) + min(envelope shaft evidence, max(raw shaft score, pairs(f))⁺) ],
 //!
 //! where a family's score is its harmonics' evidence minus half its half
-//! orders' (against the sub-harmonic lock at twice the speed). The envelope's
-//! shaft lines only corroborate the raw ones: at BPFO × the true speed they
+//! orders' (against the sub-harmonic lock at twice the speed) plus half its
+//! sideband pairs', and pairs(f) is the evidence of the ±1× sidebands
+//! around its harmonics, each pair counted as far as both lines show. The
+//! envelope's shaft lines only corroborate: at BPFO × the true speed they
 //! coincide with the BPFO harmonics, and scored on their own they made that
 //! super-harmonic win on synthetic records; without them CWRU records locked
-//! on fault families fitted to the envelope's shaft lines. Summing only the
-//! best fault family avoids adding the noise of the absent ones.
+//! on fault families fitted to the envelope's shaft lines. What may vouch
+//! for them is the raw shaft lines or, for an inner-race fault, which turns
+//! with the shaft through the load zone, its own sidebands: the same
+//! once-per-revolution modulation that puts those envelope lines at 1×, 2×,
+//! 3×. Without that, a strongly modulated inner fault (the consistent model)
+//! reads as an inner comb at speed/BPFI, whose harmonics *are* the envelope's
+//! shaft lines and whose long windows make stationary lines look stronger
+//! than the true, smeared BPFI comb (90 % error). Taking only the best fault
+//! family avoids adding the noise of the absent ones.
 //!
 //! # References
 //! - Q. Leclère, H. André, J. Antoni, *A multi-order probabilistic approach
@@ -38,8 +47,13 @@ pub(crate) const FAULT_HARMONICS: usize = 3;
 /// (1×, 2×, 3×): unbalance, misalignment, looseness, load-zone modulation.
 pub(crate) const SHAFT_HARMONICS: usize = 3;
 /// Lookups per family and candidate: its harmonics and the half orders
-/// between them.
+/// between them; then, for a family with sidebands, each harmonic's lower
+/// and upper one.
 const LOOKUPS_PER_FAMILY: usize = 2 * FAULT_HARMONICS;
+/// Weight of a harmonic's sideband pair in its family's score: half, as for
+/// the half orders, since a pair is two more noisy reads; the pairs count in
+/// full where they vouch for the envelope's shaft lines.
+const SIDEBAND_WEIGHT: f32 = 0.5;
 /// Weight of the half-order evidence subtracted from a family's score. A
 /// candidate at twice the true speed sees the true odd harmonics at its
 /// half orders; subtracting them keeps it from winning on the even ones
@@ -109,6 +123,25 @@ impl Family {
         match self {
             Family::Shaft => Source::Raw,
             _ => Source::Envelope,
+        }
+    }
+
+    /// Spacing of the family's sidebands, orders, where its lines carry
+    /// them: an inner-race fault turns with the shaft and passes through
+    /// the load zone once per revolution, so each BPFI harmonic is flanked
+    /// at ±1×.
+    pub(crate) fn sideband_order(self) -> Option<f64> {
+        match self {
+            Family::Inner => Some(1.0),
+            _ => None,
+        }
+    }
+
+    /// Lookups of the family per candidate speed.
+    fn lookups(self) -> usize {
+        match self.sideband_order() {
+            Some(_) => 2 * LOOKUPS_PER_FAMILY,
+            None => LOOKUPS_PER_FAMILY,
         }
     }
 
@@ -200,7 +233,7 @@ impl Comb {
             Some(f) => vec![Family::Shaft, Family::ShaftEnvelope, f],
             None => Family::ALL.to_vec(),
         };
-        let per_speed = families.len() * LOOKUPS_PER_FAMILY;
+        let per_speed = families.iter().map(|f| f.lookups()).sum();
         let mut lookups = Vec::with_capacity(grid.speed_rpm.len() * per_speed);
         for (j, &rpm) in grid.speed_rpm.iter().enumerate() {
             let shaft_hz = rpm / 60.0;
@@ -215,8 +248,15 @@ impl Comb {
                 let multiples = (1..=FAULT_HARMONICS)
                     .map(|h| h as f64)
                     .chain((1..=FAULT_HARMONICS).map(|h| h as f64 - 0.5));
-                for m in multiples {
-                    let pos = fam.order(orders) * m * shaft_hz / tfr.df_hz;
+                let base = fam.order(orders);
+                let sidebands = fam.sideband_order().into_iter().flat_map(|d| {
+                    (1..=FAULT_HARMONICS).flat_map(move |h| {
+                        let h = h as f64 * base;
+                        [h - d, h + d]
+                    })
+                });
+                for order in multiples.map(|m| base * m).chain(sidebands) {
+                    let pos = order * shaft_hz / tfr.df_hz;
                     // A line must complete a few cycles in the window to be
                     // told from the DC lobe and the envelope's slow
                     // amplitude trend; closer to DC there is no evidence.
@@ -241,36 +281,68 @@ impl Comb {
         &self.families[2..]
     }
 
+    /// Each family's lookups in one speed's row, in `families` order.
+    fn spans<'a>(
+        &'a self,
+        row: &'a [Option<Lookup>],
+    ) -> impl Iterator<Item = (Family, &'a [Option<Lookup>])> {
+        self.families.iter().scan(0usize, move |at, &f| {
+            let span = &row[*at..*at + f.lookups()];
+            *at += f.lookups();
+            Some((f, span))
+        })
+    }
+
     /// Likelihood of every candidate speed in `frame`, into `out`.
     pub(crate) fn frame_likelihood(&self, tfrs: &[Tfr], frame: usize, out: &mut [f32]) {
         let read = |l: &Option<Lookup>| match l {
             Some(l) => tfrs[l.tfr as usize].at(frame, l.bin, l.frac),
             None => 0.0,
         };
-        // Score of one family: its harmonics minus a share of its half
-        // orders.
+        // Score of one family: its harmonics, minus a share of its half
+        // orders, plus a share of its sideband pairs; and the pairs alone.
+        // A pair counts only as far as both of its lines show (floored at
+        // zero), so a family whose lines carry no sidebands loses nothing
+        // and noise at one side adds nothing.
         let score = |fam: &[Option<Lookup>]| {
-            let (lines, halves) = fam.split_at(FAULT_HARMONICS);
-            lines.iter().map(read).sum::<f32>()
+            let (lines, rest) = fam.split_at(FAULT_HARMONICS);
+            let (halves, sidebands) = rest.split_at(FAULT_HARMONICS);
+            let pairs: f32 = sidebands
+                .chunks_exact(2)
+                .map(|p| read(&p[0]).min(read(&p[1])).max(0.0))
+                .sum();
+            let own = lines.iter().map(read).sum::<f32>()
                 - HALF_ORDER_WEIGHT * halves.iter().map(read).sum::<f32>()
+                + SIDEBAND_WEIGHT * pairs;
+            (own, pairs)
         };
         for (o, row) in out
             .iter_mut()
             .zip(self.lookups.chunks_exact(self.per_speed))
         {
-            let mut fams = row.chunks_exact(LOOKUPS_PER_FAMILY);
-            let raw = score(fams.next().expect("raw shaft family"));
+            let mut fams = self.spans(row).map(|(_, span)| span);
+            let (raw, _) = score(fams.next().expect("raw shaft family"));
             let env = fams.next().expect("envelope shaft family")[..FAULT_HARMONICS]
                 .iter()
                 .map(read)
                 .sum::<f32>();
-            let best = fams.map(score).fold(f32::NEG_INFINITY, f32::max);
-            *o = raw + env.min(raw.max(0.0)) + best;
+            // The envelope's shaft lines count as far as something else
+            // vouches for this speed: the raw shaft lines, or the family's
+            // own sidebands, which are the same once-per-revolution
+            // modulation seen around each fault line.
+            let best = fams
+                .map(|f| {
+                    let (own, pairs) = score(f);
+                    own + env.min(raw.max(pairs).max(0.0))
+                })
+                .fold(f32::NEG_INFINITY, f32::max);
+            *o = raw + best;
         }
     }
 
     /// Evidence of each family (in [`Family::ALL`] order, zero for a family
-    /// left out of the comb) at speed index `j` in `frame`.
+    /// left out of the comb) at speed index `j` in `frame`: the sum of its
+    /// harmonics.
     pub(crate) fn family_evidence(&self, tfrs: &[Tfr], frame: usize, j: usize) -> [f32; 6] {
         let row = &self.lookups[j * self.per_speed..(j + 1) * self.per_speed];
         let read = |l: &Option<Lookup>| match l {
@@ -278,14 +350,10 @@ impl Comb {
             None => 0.0,
         };
         let mut out = [0.0; 6];
-        for (family, lines) in self
-            .families
-            .iter()
-            .zip(row.chunks_exact(LOOKUPS_PER_FAMILY))
-        {
+        for (family, lines) in self.spans(row) {
             let k = Family::ALL
                 .iter()
-                .position(|f| f == family)
+                .position(|f| *f == family)
                 .expect("a comb family is one of ALL");
             out[k] = lines[..FAULT_HARMONICS].iter().map(read).sum();
         }
