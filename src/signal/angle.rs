@@ -9,12 +9,19 @@ use crate::speed::SpeedProfile;
 use super::AnalysisError;
 
 /// Shaft angle of every sample and where the shaft turns fast enough.
+///
+/// The angle of sample i is evaluated from the profile when asked for
+/// ([`Self::rev`]) rather than stored: a stored angle per sample was a
+/// record-length buffer held through the whole analysis (31 MB for 7.5 s
+/// at 512 kHz), and the exact integral is cheap beside the filtering.
 #[derive(Debug, Clone, PartialEq)]
-pub struct AngleTrack {
+pub struct AngleTrack<'a> {
     /// Sampling rate, Hz.
     pub fs_hz: f64,
-    /// Shaft angle at sample i, revolutions from t = 0 (non-decreasing).
-    pub revs: Vec<f64>,
+    /// The shaft speed the angles come from.
+    speed: &'a SpeedProfile,
+    /// Samples in the record.
+    pub n: usize,
     /// Highest shaft speed over the record, Hz (rev/s).
     pub max_speed_hz: f64,
     /// Lowest shaft speed over the record, Hz.
@@ -26,24 +33,24 @@ pub struct AngleTrack {
     pub kept: Vec<(usize, usize)>,
 }
 
-impl AngleTrack {
+impl<'a> AngleTrack<'a> {
     /// Evaluates `speed` at every sample and keeps the stretches where it
     /// is at least `min_speed_fraction` of its maximum over the record.
     pub fn new(
-        speed: &SpeedProfile,
+        speed: &'a SpeedProfile,
         fs_hz: f64,
         n: usize,
         min_speed_fraction: f64,
     ) -> Result<Self, AnalysisError> {
-        let mut revs = Vec::with_capacity(n);
-        let mut speed_hz = Vec::with_capacity(n);
+        // Two passes over the speed (extremes, then stretches) instead of
+        // a stored per-sample speed: the threshold needs the maximum first.
+        let speed_hz = |i: usize| speed.state(i as f64 / fs_hz).speed_rad_s / std::f64::consts::TAU;
+        let (mut max_speed_hz, mut min_speed_hz) = (0.0f64, f64::INFINITY);
         for i in 0..n {
-            let s = speed.state(i as f64 / fs_hz);
-            revs.push(s.angle_rad / std::f64::consts::TAU);
-            speed_hz.push(s.speed_rad_s / std::f64::consts::TAU);
+            let w = speed_hz(i);
+            max_speed_hz = max_speed_hz.max(w);
+            min_speed_hz = min_speed_hz.min(w);
         }
-        let max_speed_hz = speed_hz.iter().copied().fold(0.0, f64::max);
-        let min_speed_hz = speed_hz.iter().copied().fold(f64::INFINITY, f64::min);
         if !(max_speed_hz.is_finite() && max_speed_hz > 0.0) {
             return Err(AnalysisError::Speed {
                 rule: "the shaft never turns during the record".into(),
@@ -53,7 +60,8 @@ impl AngleTrack {
         let mut kept = Vec::new();
         let mut start = None;
         let mut min_kept_speed_hz = f64::INFINITY;
-        for (i, &w) in speed_hz.iter().enumerate() {
+        for i in 0..n {
+            let w = speed_hz(i);
             let fast = w >= threshold && w > 0.0;
             match (fast, start) {
                 (true, None) => start = Some(i),
@@ -72,12 +80,20 @@ impl AngleTrack {
         }
         Ok(Self {
             fs_hz,
-            revs,
+            speed,
+            n,
             max_speed_hz,
             min_speed_hz,
             min_kept_speed_hz,
             kept,
         })
+    }
+
+    /// Shaft angle at sample `i`, revolutions from t = 0 (non-decreasing
+    /// in `i`).
+    #[inline]
+    pub fn rev(&self, i: usize) -> f64 {
+        self.speed.state(i as f64 / self.fs_hz).angle_rad / std::f64::consts::TAU
     }
 
     /// First and last kept sample (the analysed span), `[start, end)`.
@@ -92,7 +108,7 @@ impl AngleTrack {
     pub fn kept_revolutions(&self) -> f64 {
         self.kept
             .iter()
-            .map(|&(s, e)| self.revs[e - 1] - self.revs[s])
+            .map(|&(s, e)| self.rev(e - 1) - self.rev(s))
             .sum()
     }
 
@@ -136,23 +152,28 @@ fn cubic(p0: f64, p1: f64, p2: f64, p3: f64, u: f64) -> f64 {
 /// (the caller's anti-aliasing low-pass).
 pub fn resample_to_angle(x: &[f64], track: &AngleTrack, samples_per_rev: f64) -> AngleSignal {
     let (i0, i1) = track.span();
-    let revs = &track.revs;
-    let start_rev = revs[i0];
-    let span = revs[i1 - 1] - start_rev;
+    let start_rev = track.rev(i0);
+    let span = track.rev(i1 - 1) - start_rev;
     let m = (span * samples_per_rev).floor() as usize;
     let mut values = Vec::with_capacity(m);
     let mut kept = Vec::with_capacity(m);
     let mut i = i0;
     let mut stretch = 0usize;
     let last = x.len() - 1;
+    // The angles at i and at the next sample (clamped to the record), each
+    // evaluated once as i walks forward.
+    let mut rev_i = start_rev;
+    let mut rev_next = track.rev((i + 1).min(last));
     for j in 0..m {
         let theta = start_rev + j as f64 / samples_per_rev;
-        while i + 1 < i1 && revs[i + 1] <= theta {
+        while i + 1 < i1 && rev_next <= theta {
             i += 1;
+            rev_i = rev_next;
+            rev_next = track.rev((i + 1).min(last));
         }
-        let d = revs[(i + 1).min(last)] - revs[i];
+        let d = rev_next - rev_i;
         let u = if d > 0.0 {
-            ((theta - revs[i]) / d).clamp(0.0, 1.0)
+            ((theta - rev_i) / d).clamp(0.0, 1.0)
         } else {
             0.0
         };
@@ -201,10 +222,8 @@ mod tests {
         let p = SpeedProfile::Polynomial(Polynomial::new(vec![300.0, 600.0], 2.0).unwrap());
         let n = 40_000;
         let track = AngleTrack::new(&p, fs, n, 0.1).unwrap();
-        let x: Vec<f64> = track
-            .revs
-            .iter()
-            .map(|r| (std::f64::consts::TAU * 5.0 * r).cos())
+        let x: Vec<f64> = (0..n)
+            .map(|i| (std::f64::consts::TAU * 5.0 * track.rev(i)).cos())
             .collect();
         let a = resample_to_angle(&x, &track, 64.0);
         // Cubic interpolation of a tone at ≤ 5·25 Hz sampled at 20 kHz:

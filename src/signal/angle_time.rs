@@ -93,9 +93,8 @@ pub fn angle_time(
 
     // Angle grid → window centres, as in computed order tracking.
     let (i0, i1) = track.span();
-    let revs = &track.revs;
-    let start_rev = revs[i0];
-    let m = ((revs[i1 - 1] - start_rev) * params.steps_per_rev).floor() as usize;
+    let start_rev = track.rev(i0);
+    let m = ((track.rev(i1 - 1) - start_rev) * params.steps_per_rev).floor() as usize;
     let mut energy = Vec::with_capacity(m);
     let mut kept = Vec::with_capacity(m);
     let mut cells = if keep_map {
@@ -104,10 +103,21 @@ pub fn angle_time(
         Vec::new()
     };
     let mut i = i0;
+    // The next kept sample's angle, evaluated once as i walks forward
+    // (none past the span).
+    let next_rev = |i: usize| {
+        if i + 1 < i1 {
+            track.rev(i + 1)
+        } else {
+            f64::INFINITY
+        }
+    };
+    let mut rev_next = next_rev(i);
     for j in 0..m {
         let theta = start_rev + j as f64 / params.steps_per_rev;
-        while i + 1 < i1 && revs[i + 1] <= theta {
+        while rev_next <= theta {
             i += 1;
+            rev_next = next_rev(i);
         }
         let start = i as isize - (nw / 2) as isize;
         let inside = start >= 0 && (start as usize + nw) <= x.len() && track.is_kept(i);

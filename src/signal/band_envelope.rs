@@ -18,7 +18,8 @@
 //!   transformer).
 
 use super::fft::Planner;
-use super::fir::{overlap_save, BandPass};
+use super::fir::BandPass;
+use super::overlap_save::overlap_save;
 
 /// A band's squared envelope and level.
 #[derive(Debug, Clone, PartialEq)]

@@ -15,7 +15,8 @@
 
 use rustfft::num_complex::Complex;
 
-use super::fft::{smooth_len, Planner};
+use super::fft::Planner;
+use super::overlap_save::{overlap_save, overlap_save_in_place};
 use super::AnalysisError;
 
 /// Taps per (sampling rate / band width): a Hamming window's transition band
@@ -23,13 +24,6 @@ use super::AnalysisError;
 /// width, leaving its middle third flat. The FFT convolution costs the same
 /// whatever the length.
 pub const TAPS_PER_RELATIVE_BANDWIDTH: f64 = 10.0;
-
-/// Overlap-save block length in taps: each block keeps (factor − 1)/factor
-/// of its outputs, so 8 wastes 1/8 of the work on overlap.
-const BLOCK_TAPS_FACTOR: usize = 8;
-
-/// Shortest overlap-save block, points: below this FFT overhead dominates.
-const MIN_BLOCK: usize = 4096;
 
 /// Fewest taps we design: below this a band-pass has no stop band at all.
 pub const MIN_TAPS: usize = 31;
@@ -191,68 +185,11 @@ pub fn convolve_same(taps: &[f64], x: &[f64], planner: &mut Planner) -> Vec<f64>
     y
 }
 
-/// Applies `K` odd-length filters of one length to `x` without delay and
-/// hands `sink(n, [y_0[n], …, y_{K−1}[n]])` every output sample in order:
-/// linear convolution by overlap-save in FFT blocks of
-/// [`BLOCK_TAPS_FACTOR`]·taps (≥ [`MIN_BLOCK`]) points, one forward FFT per
-/// block shared by all filters, so work and memory are block-sized whatever
-/// the record length.
-pub(crate) fn overlap_save<const K: usize>(
-    filters: [&[f64]; K],
-    x: &[f64],
-    planner: &mut Planner,
-    mut sink: impl FnMut(usize, [f64; K]),
-) {
-    let l = filters[0].len();
-    debug_assert!(filters.iter().all(|f| f.len() == l));
-    let n_fft = smooth_len((BLOCK_TAPS_FACTOR * l).max(MIN_BLOCK));
-    let hop = n_fft - (l - 1);
-    let spectra = filters.map(|f| planner.real_spectrum(f, n_fft));
-    let fwd = planner.forward_real(n_fft);
-    let inv = planner.inverse_real(n_fft);
-    let mut frame = fwd.make_input_vec();
-    let mut spec = fwd.make_output_vec();
-    let mut product = fwd.make_output_vec();
-    let mut outs: [Vec<f64>; K] = std::array::from_fn(|_| inv.make_output_vec());
-    let delay = (l - 1) / 2;
-    let scale = 1.0 / n_fft as f64;
-    // Full convolution output index m = n + delay; block b yields
-    // m ∈ [b·hop, b·hop + hop), from inputs [b·hop − (l − 1), b·hop + hop).
-    let total = x.len() + delay;
-    let mut m0 = 0usize;
-    while m0 < total {
-        for (i, v) in frame.iter_mut().enumerate() {
-            let idx = m0 as isize - (l as isize - 1) + i as isize;
-            *v = if idx >= 0 && (idx as usize) < x.len() {
-                x[idx as usize]
-            } else {
-                0.0
-            };
-        }
-        fwd.process(&mut frame, &mut spec)
-            .expect("buffer lengths come from the plan");
-        for (h, out) in spectra.iter().zip(outs.iter_mut()) {
-            for ((p, s), hk) in product.iter_mut().zip(&spec).zip(h) {
-                *p = s * hk;
-            }
-            product[0].im = 0.0;
-            if n_fft.is_multiple_of(2) {
-                product[n_fft / 2].im = 0.0;
-            }
-            inv.process(&mut product, out)
-                .expect("buffer lengths come from the plan");
-        }
-        for j in 0..hop {
-            let m = m0 + j;
-            if m >= delay && m - delay < x.len() {
-                sink(
-                    m - delay,
-                    std::array::from_fn(|k| outs[k][l - 1 + j] * scale),
-                );
-            }
-        }
-        m0 += hop;
-    }
+/// [`convolve_same`] written over its input: the same values without a
+/// second record-length buffer (the analysis low-passes a record-length
+/// squared envelope it no longer needs).
+pub fn convolve_same_in_place(taps: &[f64], x: &mut [f64], planner: &mut Planner) {
+    overlap_save_in_place(taps, x, planner);
 }
 
 /// Taps of the low-pass with a flat pass band to `pass_hz` and a raised-

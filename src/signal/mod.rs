@@ -23,6 +23,7 @@ pub mod kurtogram;
 pub mod normalise;
 mod options;
 pub mod order_spectrum;
+mod overlap_save;
 mod pipeline;
 pub mod plot;
 

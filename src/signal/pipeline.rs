@@ -8,7 +8,7 @@ use super::angle::{resample_to_angle, AngleTrack};
 use super::angle_time::{angle_time, AngleTimeParams, OrderFrequencyMap};
 use super::band_envelope::{band_envelope, BandEnvelope};
 use super::fft::Planner;
-use super::fir::{convolve_same, raised_cosine_lowpass, BandPass};
+use super::fir::{convolve_same_in_place, raised_cosine_lowpass, BandPass};
 use super::kurtogram::{fast_kurtogram, KurtogramLimits};
 use super::normalise::local_normalise;
 use super::{
@@ -122,8 +122,9 @@ fn check_input(
 }
 
 /// The squared envelope low-passed to its envelope band: flat to `pass_hz`,
-/// raised-cosine roll-off to `stop_hz`, by overlap-save FIR (block-sized
-/// memory; a record-length FFT here was the analysis' largest buffer). The
+/// raised-cosine roll-off to `stop_hz`, by overlap-save FIR written over
+/// its input (block-sized working memory and no second record-length
+/// buffer; a record-length FFT here was once the analysis' largest). The
 /// mean is taken out first so the record's ends do not ring.
 fn lowpass(
     mut x: Vec<f64>,
@@ -135,10 +136,9 @@ fn lowpass(
     let mean = x.iter().sum::<f64>() / x.len() as f64;
     x.iter_mut().for_each(|v| *v -= mean);
     let taps = raised_cosine_lowpass(pass_hz, stop_hz, fs_hz);
-    let mut y = convolve_same(&taps, &x, planner);
-    drop(x);
-    y.iter_mut().for_each(|v| *v += mean);
-    y
+    convolve_same_in_place(&taps, &mut x, planner);
+    x.iter_mut().for_each(|v| *v += mean);
+    x
 }
 
 /// Kurtosis E[e²]/E[e]² − 2 of the locally normalised squared envelope
