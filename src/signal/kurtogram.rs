@@ -22,6 +22,9 @@
 
 use rustfft::num_complex::Complex;
 
+mod level_one;
+use level_one::level_one;
+
 /// Taps of the prototype low-pass: Antoni's (2007) 16. The tree's cost is
 /// proportional to it (it dominates the analysis time of long records);
 /// longer filters would separate neighbouring bands a little better.
@@ -177,6 +180,12 @@ pub fn complex_kurtosis(c: &[Complex<f64>]) -> f64 {
         m2 += p;
         m4 += p * p;
     }
+    kurtosis_of_sums(m2, m4, n)
+}
+
+/// The kurtosis from the sums of |c − mean|² and |c − mean|⁴ over `n`
+/// samples.
+fn kurtosis_of_sums(mut m2: f64, mut m4: f64, n: f64) -> f64 {
     m2 /= n;
     m4 /= n;
     if m2 <= f64::MIN_POSITIVE {
@@ -222,10 +231,7 @@ pub fn fast_kurtogram(x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogr
     // Level 1 from the real record directly (half the multiplications);
     // the children's kurtosis removes their own means.
     for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
-        let mut c = Vec::new();
-        split_real(x, h, shift, &mut c);
-        kurtosis[0][child] = complex_kurtosis(&c);
-        descend(&c, 2, child, &bank, last, &mut kurtosis);
+        level_one(x, h, shift, child, &bank, last, &mut kurtosis);
     }
     let mut best = (1usize, 0usize);
     let mut best_k = f64::NEG_INFINITY;
@@ -296,6 +302,46 @@ mod tests {
             let (lo, hi) = kg.best_band_hz();
             assert!(lo <= f_res && f_res <= hi, "{f_res}: band {lo}..{hi}");
             assert!(kg.best_kurtosis() > 1.0);
+        }
+    }
+
+    /// The whole-node computation the streamed first level replaces.
+    fn whole_node_kurtogram(x: &[f64], last: usize) -> Vec<Vec<f64>> {
+        let bank = Bank::new();
+        let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
+        for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
+            let mut c = Vec::new();
+            split_real(x, h, shift, &mut c);
+            kurtosis[0][child] = complex_kurtosis(&c);
+            descend(&c, 2, child, &bank, last, &mut kurtosis);
+        }
+        kurtosis
+    }
+
+    #[test]
+    fn streamed_first_level_is_bit_identical_to_whole_nodes() {
+        // Lengths around the chunk size and ragged ends; levels 1 to 5.
+        for (seed, n) in [
+            (1u64, 70_001usize),
+            (2, 65_552),
+            (3, 131_090),
+            (4, 5_000),
+            (5, 200_003),
+        ] {
+            let x = ringing_impacts(3_400.0, 20_000.0, n, seed);
+            let max_level = 5;
+            let kg = fast_kurtogram(
+                &x,
+                20_000.0,
+                KurtogramLimits {
+                    min_bandwidth_hz: 1.0,
+                    max_level,
+                },
+            );
+            let whole = whole_node_kurtogram(&x, kg.kurtosis.len());
+            for (a, b) in kg.kurtosis.iter().flatten().zip(whole.iter().flatten()) {
+                assert_eq!(a.to_bits(), b.to_bits(), "n = {n}");
+            }
         }
     }
 
