@@ -7,6 +7,7 @@ mod error;
 mod outcome;
 mod pages;
 mod runner;
+mod schedule;
 mod speed;
 mod summary;
 

@@ -3,15 +3,14 @@
 use std::time::Instant;
 
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use super::charts::RunCharts;
 use super::outcome::{RunOutcome, SpeedComparison};
+use super::schedule::{jobs, Queue, Task};
 use super::speed::{estimate_speed, fault_family};
 use super::ReplicationError;
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
-use crate::model::Variant;
 use crate::signal::{analyze, AnalysisOptions, BandSelection};
 use crate::simulation::{channel_index, NoisePlan, PowerTally, Simulation, SimulationSpec};
 use crate::speed::{BelowZero, SpeedProfile, SpeedSpec};
@@ -32,29 +31,6 @@ pub struct RunOptions {
     pub jobs: usize,
     /// Progress display.
     pub progress: Progress,
-}
-
-/// One unit of work: a case's run.
-struct Task<'a> {
-    case: &'a Case,
-    variant: Variant,
-    fault_size_mm: f64,
-}
-
-impl Task<'_> {
-    /// Rough CPU cost, s, only to order the queue: per simulation
-    /// 0.3 s per simulated second (integrator steps) plus 0.6 µs per output
-    /// sample (the per-sample RHS, the analysis), fitted to this machine's
-    /// runs (a 7.5 s run at 512 kHz ≈ 4.5 s, a 60 s run at 51.2 kHz with its
-    /// re-simulation ≈ 35 s). A re-simulated case counts twice.
-    fn cost(&self) -> f64 {
-        let sim = &self.case.simulation;
-        let sims = match self.case.analysis.refit {
-            Refit::ResimulateWithFit => 2.0,
-            _ => 1.0,
-        };
-        sims * (0.3 * sim.duration_s + 0.6e-6 * sim.duration_s * sim.fs_hz)
-    }
 }
 
 /// Runs every run of every case, in parallel, and returns them grouped by
@@ -91,18 +67,15 @@ pub fn run_all(
         .map_err(|e| {
             ReplicationError::Usage(format!("cannot start {} worker threads: {e}", opts.jobs))
         })?;
-    // Longest first from one shared queue (LPT scheduling): the 60 s runs
-    // start at once instead of being left for last behind a split of the
-    // list, so the workers finish together.
-    let mut order: Vec<usize> = (0..tasks.len()).collect();
-    order.sort_by(|&a, &b| tasks[b].cost().total_cmp(&tasks[a].cost()));
-    let next = AtomicUsize::new(0);
+    let jobs = jobs(&tasks);
+    let queue = Queue::new(&jobs);
     let slots: Vec<Mutex<Option<Result<RunOutcome, ReplicationError>>>> =
         tasks.iter().map(|_| Mutex::new(None)).collect();
     pool.install(|| {
         rayon::broadcast(|_| {
-            while let Some(&i) = order.get(next.fetch_add(1, Ordering::Relaxed)) {
-                let task = &tasks[i];
+            while let Some(taken) = queue.take() {
+                let job = &jobs[taken.job];
+                let first = &tasks[job.tasks[0]];
                 let bar = multi.insert_before(&overall, ProgressBar::new(0));
                 bar.set_style(
                     ProgressStyle::with_template("{prefix:>24} {bar:30} {percent:>3}%")
@@ -110,13 +83,16 @@ pub fn run_all(
                 );
                 bar.set_prefix(format!(
                     "{} {:?} {} mm",
-                    task.case.id, task.variant, task.fault_size_mm
+                    first.case.id, first.variant, first.fault_size_mm
                 ));
-                let out = run_one(task, &bar);
+                let job_tasks: Vec<&Task> = job.tasks.iter().map(|&i| &tasks[i]).collect();
+                let outs = run_job(&job_tasks, &bar);
                 bar.finish_and_clear();
                 multi.remove(&bar);
-                overall.inc(1);
-                *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(out);
+                overall.inc(job.tasks.len() as u64);
+                for (&i, out) in job.tasks.iter().zip(outs) {
+                    *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(out);
+                }
             }
         })
     });
@@ -182,24 +158,96 @@ fn analysis_options(case: &Case) -> AnalysisOptions {
     opts
 }
 
-fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationError> {
+/// Simulates the record the `tasks` share once and runs each one's
+/// analysis on it, one after the other (one record in memory).
+fn run_job(tasks: &[&Task], bar: &ProgressBar) -> Vec<Result<RunOutcome, ReplicationError>> {
     let started = Instant::now();
+    let spec = tasks[0].spec();
+    let simulated = simulate_channel(&spec, tasks[0].case.analysis.channel, bar);
+    // Each run's wall time counts the shared simulation: what the run
+    // alone would have taken.
+    let sim_s = started.elapsed().as_secs_f64();
+    match simulated {
+        Err(e) => {
+            // The first run carries the error; `run_all` reports the first
+            // error in task order, which is that run's (a job's runs are in
+            // task order), so the others only point to it.
+            let first = tasks[0];
+            let shared = format!(
+                "its simulation is that of {} {:?} {} mm, which failed",
+                first.case.id, first.variant, first.fault_size_mm
+            );
+            std::iter::once(Err(e))
+                .chain(
+                    tasks[1..]
+                        .iter()
+                        .map(|_| Err(ReplicationError::Usage(shared.clone()))),
+                )
+                .collect()
+        }
+        Ok((x, sim)) => {
+            let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
+            let record = Record { x, sim };
+            let firsts: Vec<_> = tasks
+                .iter()
+                .map(|task| {
+                    let t0 = Instant::now();
+                    analyse(task, &record).map(|first| (first, t0.elapsed().as_secs_f64()))
+                })
+                .collect();
+            let Record { x, sim } = record;
+            // The record is not needed by the re-simulations: free it first.
+            drop(x);
+            tasks
+                .iter()
+                .zip(firsts)
+                .map(|(task, first)| {
+                    let (first, analysis_s) = first?;
+                    let t0 = Instant::now();
+                    let refit_analysis = refit(task, &first, &sim, bar)?;
+                    Ok(RunOutcome {
+                        variant: task.variant,
+                        fault_size_mm: task.fault_size_mm,
+                        wall_s: sim_s + analysis_s + t0.elapsed().as_secs_f64(),
+                        peak_accel_m_s2: peak,
+                        rms_accel_m_s2: rms,
+                        analysis: first.analysis,
+                        refit_analysis,
+                        speed: first.speed,
+                        charts: first.charts,
+                    })
+                })
+                .collect()
+        }
+    }
+}
+
+/// A simulated record: the analysed channel and its simulation.
+struct Record {
+    x: Vec<f64>,
+    sim: Simulation,
+}
+
+/// A run's analysis of the record, before any re-simulation.
+struct FirstAnalysis {
+    analysis: crate::signal::Analysis,
+    speed: Option<SpeedComparison>,
+    charts: Vec<super::charts::Chart>,
+}
+
+fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationError> {
     let case = task.case;
-    let mut spec = case.simulation.clone();
-    spec.variant = task.variant;
-    spec.fault_size_mm = task.fault_size_mm;
-    let (x, sim) = simulate_channel(&spec, case.analysis.channel, bar)?;
+    let spec = record.sim.spec();
+    let (x, sim) = (&record.x, &record.sim);
     let fs = spec.fs_hz;
     let orders = sim.orders();
-    let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
     let opts = analysis_options(case);
-
     let (profile, speed): (SpeedProfile, Option<SpeedComparison>) = match case.analysis.speed {
         SpeedSource::True => (sim.speed().clone(), None),
         SpeedSource::Estimated => {
             let est = estimate_speed(
-                &x,
+                x,
                 fs,
                 &orders,
                 sim.speed(),
@@ -209,11 +257,11 @@ fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationErro
             (est.profile, Some(est.comparison))
         }
     };
-    let analysis = analyze(&x, fs, &profile, &orders, &opts)?;
+    let analysis = analyze(x, fs, &profile, &orders, &opts)?;
     let label = format!("{:?}, L0 = {} mm", task.variant, task.fault_size_mm).to_lowercase();
     let charts = RunCharts {
         label: &label,
-        samples: &x,
+        samples: x,
         fs_hz: fs,
         channel: channel_name(case.analysis.channel),
         truth: sim.speed(),
@@ -223,11 +271,25 @@ fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationErro
     }
     .render()
     .map_err(|e| ReplicationError::Report(e.to_string()))?;
-    drop(x);
+    Ok(FirstAnalysis {
+        analysis,
+        speed,
+        charts,
+    })
+}
 
-    let refit_analysis = match (case.analysis.refit, &speed) {
+/// The paper's loop: the record re-simulated under the fitted speed and
+/// analysed again, when the case asks for it.
+fn refit(
+    task: &Task,
+    first: &FirstAnalysis,
+    sim: &Simulation,
+    bar: &ProgressBar,
+) -> Result<Option<crate::signal::Analysis>, ReplicationError> {
+    let case = task.case;
+    match (case.analysis.refit, &first.speed) {
         (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {
-            let mut refit = spec.clone();
+            let mut refit = task.spec();
             // The fit may dip below zero at the run's slow ends: the shaft
             // is at rest there.
             refit.speed = SpeedSpec::Polynomial {
@@ -235,19 +297,15 @@ fn run_one(task: &Task, bar: &ProgressBar) -> Result<RunOutcome, ReplicationErro
                 below_zero: BelowZero::HoldAtRest,
             };
             let (x2, sim2) = simulate_channel(&refit, case.analysis.channel, bar)?;
-            Some(analyze(&x2, fs, sim2.speed(), &orders, &opts)?)
+            let opts = analysis_options(case);
+            Ok(Some(analyze(
+                &x2,
+                refit.fs_hz,
+                sim2.speed(),
+                &sim.orders(),
+                &opts,
+            )?))
         }
-        _ => None,
-    };
-    Ok(RunOutcome {
-        variant: task.variant,
-        fault_size_mm: task.fault_size_mm,
-        wall_s: started.elapsed().as_secs_f64(),
-        peak_accel_m_s2: peak,
-        rms_accel_m_s2: rms,
-        analysis,
-        refit_analysis,
-        speed,
-        charts,
-    })
+        _ => Ok(None),
+    }
 }
