@@ -1,6 +1,7 @@
 //! `axlebox`: the command-line front end. Each subcommand lives in
 //! `commands/`; argument definitions in `cli.rs`.
 
+mod alloc_tuning;
 mod cli;
 mod commands;
 
@@ -9,6 +10,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 fn main() -> ExitCode {
+    alloc_tuning::tune();
     let cli = cli::Cli::parse();
     match commands::run(cli) {
         Ok(code) => code,
