@@ -42,15 +42,15 @@ impl<'a> AngleTrack<'a> {
         n: usize,
         min_speed_fraction: f64,
     ) -> Result<Self, AnalysisError> {
-        // Two passes over the speed (extremes, then stretches) instead of
-        // a stored per-sample speed: the threshold needs the maximum first.
-        let speed_hz = |i: usize| speed.state(i as f64 / fs_hz).speed_rad_s / std::f64::consts::TAU;
-        let (mut max_speed_hz, mut min_speed_hz) = (0.0f64, f64::INFINITY);
-        for i in 0..n {
-            let w = speed_hz(i);
-            max_speed_hz = max_speed_hz.max(w);
-            min_speed_hz = min_speed_hz.min(w);
-        }
+        // The per-sample speed lives only while the stretches are found:
+        // the analysis holds nothing but the record at this point, so it
+        // does not add to its peak, and evaluating the profile once per
+        // sample here (not twice) matters for tabulated speeds.
+        let speed_hz: Vec<f64> = (0..n)
+            .map(|i| speed.state(i as f64 / fs_hz).speed_rad_s / std::f64::consts::TAU)
+            .collect();
+        let max_speed_hz = speed_hz.iter().copied().fold(0.0, f64::max);
+        let min_speed_hz = speed_hz.iter().copied().fold(f64::INFINITY, f64::min);
         if !(max_speed_hz.is_finite() && max_speed_hz > 0.0) {
             return Err(AnalysisError::Speed {
                 rule: "the shaft never turns during the record".into(),
@@ -60,8 +60,7 @@ impl<'a> AngleTrack<'a> {
         let mut kept = Vec::new();
         let mut start = None;
         let mut min_kept_speed_hz = f64::INFINITY;
-        for i in 0..n {
-            let w = speed_hz(i);
+        for (i, &w) in speed_hz.iter().enumerate() {
             let fast = w >= threshold && w > 0.0;
             match (fast, start) {
                 (true, None) => start = Some(i),

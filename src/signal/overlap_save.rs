@@ -94,7 +94,11 @@ fn overlap_save_with<const K: usize>(
         frame[..l - 1].copy_from_slice(&history);
         let fresh = &mut frame[l - 1..];
         let available = len.saturating_sub(m0).min(hop);
-        read(m0, &mut fresh[..available]);
+        // The last blocks may start past the input (they only flush the
+        // filter's delay).
+        if available > 0 {
+            read(m0, &mut fresh[..available]);
+        }
         fresh[available..].iter_mut().for_each(|v| *v = 0.0);
         history.copy_from_slice(&frame[hop..]);
         fwd.process(&mut frame, &mut spec)
@@ -129,16 +133,24 @@ mod tests {
 
     #[test]
     fn in_place_gives_the_borrowed_values_exactly() {
-        // Several blocks (MIN_BLOCK points each) and a ragged end.
-        let x: Vec<f64> = (0..3 * MIN_BLOCK + 517)
-            .map(|i| ((i * 7919) % 101) as f64 - 50.0 + (i as f64 * 0.37).sin())
-            .collect();
-        let taps: Vec<f64> = (0..301).map(|k| 1.0 / (1.0 + k as f64)).collect();
+        // Several blocks (MIN_BLOCK points each) and ragged ends, one of
+        // them leaving a last block that starts past the input (only the
+        // delay left to flush).
+        let taps: Vec<f64> = (0..1201).map(|k| 1.0 / (1.0 + k as f64)).collect();
         let mut planner = Planner::new();
-        let mut y = vec![0.0; x.len()];
-        overlap_save([&taps], &x, &mut planner, |n, [v]| y[n] = v);
-        let mut z = x.clone();
-        overlap_save_in_place(&taps, &mut z, &mut planner);
-        assert!(y.iter().zip(&z).all(|(a, b)| a.to_bits() == b.to_bits()));
+        let hop = smooth_len(BLOCK_TAPS_FACTOR * taps.len()) - (taps.len() - 1);
+        for len in [3 * MIN_BLOCK + 517, 2 * hop - 5, 700] {
+            let x: Vec<f64> = (0..len)
+                .map(|i| ((i * 7919) % 101) as f64 - 50.0 + (i as f64 * 0.37).sin())
+                .collect();
+            let mut y = vec![0.0; x.len()];
+            overlap_save([&taps], &x, &mut planner, |n, [v]| y[n] = v);
+            let mut z = x.clone();
+            overlap_save_in_place(&taps, &mut z, &mut planner);
+            assert!(
+                y.iter().zip(&z).all(|(a, b)| a.to_bits() == b.to_bits()),
+                "{len}"
+            );
+        }
     }
 }
