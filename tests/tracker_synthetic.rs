@@ -16,9 +16,26 @@ use tracker_common::{rel_rms_error, z_quantiles, Recipe, FS_HZ};
 const MAX_REL_RMS: f64 = 0.01;
 /// The contract's bound on the 1× fault order found with the estimated speed.
 const MAX_ORDER_ERROR: f64 = 0.005;
+/// Share of rows that must be confident on the deeply modulated inner
+/// record: half, well below the 89 % the comb reaches and well above the
+/// 25 % it reached when the envelope's shaft lines needed raw ones.
+const MIN_CONFIDENT_DEEP_MODULATION: f64 = 0.5;
+/// Length of the paper's Sec. 4.2 records, s.
+const QUARTIC_S: f64 = 60.0;
+/// Sec. 4.2.1, rpm (t in s): f(t) = −0.002 t⁴ + 0.2535 t³ − 11.7572 t² +
+/// 232.4658 t − 2.0618e−4.
+const OUTER_QUARTIC_RPM: [f64; 5] = [-0.002, 0.2535, -11.7572, 232.4658, -2.0618e-4];
+/// Sec. 4.2.2, rpm (t in s): f(t) = −0.0028 t⁴ + 0.3423 t³ − 14.3913 t² +
+/// 251.987 t − 6.0213e−4.
+const INNER_QUARTIC_RPM: [f64; 5] = [-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4];
 
 fn ramp(from_rpm: f64, to_rpm: f64, duration_s: f64) -> SpeedProfile {
     SpeedProfile::Tabulated(Tabulated::new(vec![0.0, duration_s], vec![from_rpm, to_rpm]).unwrap())
+}
+
+/// One of the paper's fitted quartics over [`QUARTIC_S`].
+fn papers_quartic(coefficients_rpm: [f64; 5]) -> SpeedProfile {
+    SpeedProfile::Polynomial(Polynomial::new(coefficients_rpm.to_vec(), QUARTIC_S).unwrap())
 }
 
 fn check(name: &str, recipe: &Recipe, opts: &TrackerOptions) -> axlebox::tracker::SpeedTrack {
@@ -113,11 +130,7 @@ fn sinusoidal_oscillation_roller_fault() {
 #[test]
 fn papers_outer_quartic_rise_hold_fall_60_s() {
     let o = Preset::CrhAxlebox.geometry().orders();
-    // Sec. 4.2.1: f(t) = −0.002 t⁴ + 0.2535 t³ − 11.7572 t² + 232.4658 t − 2.0618e−4.
-    let profile = SpeedProfile::Polynomial(
-        Polynomial::new(vec![-0.002, 0.2535, -11.7572, 232.4658, -2.0618e-4], 60.0).unwrap(),
-    );
-    let mut r = Recipe::new(profile, 60.0, o.bpfo);
+    let mut r = Recipe::new(papers_quartic(OUTER_QUARTIC_RPM), QUARTIC_S, o.bpfo);
     r.seed = 4;
     let opts = TrackerOptions {
         fit_degree: Some(4),
@@ -130,11 +143,7 @@ fn papers_outer_quartic_rise_hold_fall_60_s() {
 #[test]
 fn papers_inner_quartic_rise_hold_fall_60_s() {
     let o = Preset::CrhAxlebox.geometry().orders();
-    // Sec. 4.2.2: f(t) = −0.0028 t⁴ + 0.3423 t³ − 14.3913 t² + 251.987 t − 6.0213e−4.
-    let profile = SpeedProfile::Polynomial(
-        Polynomial::new(vec![-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4], 60.0).unwrap(),
-    );
-    let mut r = Recipe::new(profile, 60.0, o.bpfi);
+    let mut r = Recipe::new(papers_quartic(INNER_QUARTIC_RPM), QUARTIC_S, o.bpfi);
     r.modulation = Some((1.0, 0.5));
     r.seed = 5;
     let opts = TrackerOptions {
@@ -154,10 +163,7 @@ fn papers_inner_quartic_rise_hold_fall_60_s() {
 #[test]
 fn deeply_modulated_inner_fault_without_shaft_lines() {
     let o = Preset::CrhAxlebox.geometry().orders();
-    let profile = SpeedProfile::Polynomial(
-        Polynomial::new(vec![-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4], 60.0).unwrap(),
-    );
-    let mut r = Recipe::new(profile, 60.0, o.bpfi);
+    let mut r = Recipe::new(papers_quartic(INNER_QUARTIC_RPM), QUARTIC_S, o.bpfi);
     r.modulation = Some((1.0, 0.9));
     r.shaft_amplitude = 0.0;
     r.seed = 6;
@@ -177,8 +183,3 @@ fn deeply_modulated_inner_fault_without_shaft_lines() {
         100.0 * t.confident_fraction()
     );
 }
-
-/// Share of rows that must be confident on the deeply modulated inner
-/// record: half, well below the 89 % the comb reaches and well above the
-/// 25 % it reached when the envelope's shaft lines needed raw ones.
-const MIN_CONFIDENT_DEEP_MODULATION: f64 = 0.5;

@@ -326,14 +326,10 @@ impl Comb {
                 .iter()
                 .map(read)
                 .sum::<f32>();
-            // The envelope's shaft lines count as far as something else
-            // vouches for this speed: the raw shaft lines, or the family's
-            // own sidebands, which are the same once-per-revolution
-            // modulation seen around each fault line.
             let best = fams
                 .map(|f| {
                     let (own, pairs) = score(f);
-                    own + env.min(raw.max(pairs).max(0.0))
+                    own + envelope_shaft_credit(env, raw, pairs)
                 })
                 .fold(f32::NEG_INFINITY, f32::max);
             *o = raw + best;
@@ -359,6 +355,15 @@ impl Comb {
         }
         out
     }
+}
+
+/// How much of the envelope's shaft evidence `env` a candidate may count:
+/// as much as something else vouches for its speed, the raw shaft score
+/// `raw` or the fault family's sideband pairs `pairs` (the same
+/// once-per-revolution modulation seen around each fault line), and never
+/// less than nothing.
+pub(crate) fn envelope_shaft_credit(env: f32, raw: f32, pairs: f32) -> f32 {
+    env.min(raw.max(pairs).max(0.0))
 }
 
 /// The fault family with the most evidence along the confident ridge.

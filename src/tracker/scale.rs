@@ -22,7 +22,7 @@
 
 use crate::bearing::CharacteristicOrders;
 
-use super::comb::{Comb, Family, SpeedGrid};
+use super::comb::{envelope_shaft_credit, Comb, Family, SpeedGrid};
 use super::tfr::Tfr;
 use super::RowFlag;
 
@@ -135,8 +135,10 @@ pub(crate) fn strongest_rival(input: &ScaleInput) -> Option<ScaleRival> {
 }
 
 /// Mean shaft evidence at the confident frames of `ridge` (first-pass
-/// TFRs): raw shaft score plus the envelope's, capped by the raw one's
-/// positive part, as the comb scores it. Zero without a confident frame.
+/// TFRs): raw shaft lines plus the envelope's, credited as the comb credits
+/// them but with no sideband pairs: [`MIN_SHAFT_EVIDENCE`] was measured on
+/// shaft lines alone, and the sidebands already count in the ridge's
+/// margin over its scale copies. Zero without a confident frame.
 pub(crate) fn shaft_corroboration(
     comb: &Comb,
     tfrs: &[Tfr],
@@ -149,7 +151,7 @@ pub(crate) fn shaft_corroboration(
             continue;
         }
         let ev = comb.family_evidence(tfrs, f, j);
-        sum += (ev[0] + ev[1].min(ev[0].max(0.0))) as f64;
+        sum += (ev[0] + envelope_shaft_credit(ev[1], ev[0], 0.0)) as f64;
         n += 1;
     }
     if n == 0 {
