@@ -14,6 +14,8 @@
 //! tests are `#[ignore]`d; run them with `cargo test --release --test
 //! tracker_simulated -- --ignored --nocapture`.
 
+mod tracker_common;
+
 use std::path::Path;
 
 use axlebox::case::load_case;
@@ -21,8 +23,9 @@ use axlebox::model::Variant;
 use axlebox::signal::{analyze, AnalysisOptions};
 use axlebox::simulation::{channel_index, NoisePlan, PowerTally, Simulation};
 use axlebox::speed::SpeedProfile;
-use axlebox::tracker::{track, Family, SpeedTrack, TrackerOptions};
+use axlebox::tracker::{track, Family, TrackerOptions};
 use indicatif::ProgressBar;
+use tracker_common::rel_rms_error;
 
 /// The contract's bound on the relative RMS speed error and on the fitted
 /// quartic (speed above 20 % of its maximum, first and last 5 % excluded).
@@ -60,20 +63,6 @@ fn simulate(case: &str, variant: Variant) -> (Vec<f64>, f64, SpeedProfile, f64) 
     (x, fs, sim.speed().clone(), fault_order)
 }
 
-/// sqrt(mean(((est − true)/true)²)) over the contract's span.
-fn rel_rms(t: &SpeedTrack, est: &[f64], truth: &SpeedProfile, duration_s: f64) -> f64 {
-    let w: Vec<f64> = t.time_s.iter().map(|&s| truth.speed_rpm(s)).collect();
-    let top = w.iter().copied().fold(0.0, f64::max);
-    let (mut sum, mut n) = (0.0, 0usize);
-    for ((&s, &e), &v) in t.time_s.iter().zip(est).zip(&w) {
-        if s >= 0.05 * duration_s && s <= 0.95 * duration_s && v > 0.2 * top {
-            sum += ((e - v) / v).powi(2);
-            n += 1;
-        }
-    }
-    (sum / n.max(1) as f64).sqrt()
-}
-
 fn check_known(case: &str, variant: Variant, family: Family) {
     let (x, fs, truth, fault_order) = simulate(case, variant);
     let o = axlebox::bearing::Preset::CrhAxlebox.geometry().orders();
@@ -84,10 +73,10 @@ fn check_known(case: &str, variant: Variant, family: Family) {
     };
     let t = track(&x, fs, &o, &opts).expect("track");
     let d = x.len() as f64 / fs;
-    let err = rel_rms(&t, &t.speed_rpm, &truth, d);
+    let err = rel_rms_error(&t.time_s, &t.speed_rpm, &truth, d);
     let fit = t.fit.as_ref().expect("fit asked for");
     let fitted: Vec<f64> = t.time_s.iter().map(|&s| fit.eval(s)).collect();
-    let fit_err = rel_rms(&t, &fitted, &truth, d);
+    let fit_err = rel_rms_error(&t.time_s, &fitted, &truth, d);
     let analysis =
         analyze(&x, fs, &t.to_profile(), &o, &AnalysisOptions::default()).expect("analysis");
     let peak = analysis
@@ -118,7 +107,7 @@ fn check_known(case: &str, variant: Variant, family: Family) {
     // Not told the family: a correct track, or one with no confident row
     // and a warning.
     let blind = track(&x, fs, &o, &TrackerOptions::default()).expect("track");
-    let blind_err = rel_rms(&blind, &blind.speed_rpm, &truth, d);
+    let blind_err = rel_rms_error(&blind.time_s, &blind.speed_rpm, &truth, d);
     println!(
         "{case} {variant:?} blind: speed {:.3} %, confident {:.1} %, family {:?}, shaft {:.2}, rival {:?}, warnings {:?}",
         100.0 * blind_err,
