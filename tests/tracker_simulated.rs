@@ -20,8 +20,8 @@ use std::path::Path;
 
 use axlebox::case::load_case;
 use axlebox::model::Variant;
+use axlebox::replication::simulate_channel;
 use axlebox::signal::{analyze, AnalysisOptions};
-use axlebox::simulation::{channel_index, NoisePlan, PowerTally, Simulation};
 use axlebox::speed::SpeedProfile;
 use axlebox::tracker::{track, Family, TrackerOptions};
 use indicatif::ProgressBar;
@@ -32,8 +32,6 @@ use tracker_common::rel_rms_error;
 const MAX_REL_RMS: f64 = 0.01;
 /// The contract's bound on the 1× fault order found with the estimated speed.
 const MAX_ORDER_ERROR: f64 = 0.005;
-/// The channel the replication cases analyse.
-const CHANNEL: &str = "right_outer_y_m_s2";
 
 /// The case's record as the replication builds it: the analysed channel
 /// with its noise, the true speed and the 1× fault order.
@@ -41,22 +39,13 @@ fn simulate(case: &str, variant: Variant) -> (Vec<f64>, f64, SpeedProfile, f64) 
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("cases")
         .join(case);
-    let mut spec = load_case(&path).expect("case").simulation;
+    let case = load_case(&path).expect("case");
+    assert!(case.simulation.noise.is_some(), "the case adds noise");
+    let mut spec = case.simulation;
     spec.variant = variant;
-    let sim = Simulation::new(&spec).expect("simulation");
-    let ch = channel_index(CHANNEL).expect("channel");
-    let (mut x, mut tally) = (Vec::with_capacity(sim.n_samples()), PowerTally::default());
-    sim.run(&ProgressBar::hidden(), |_, frame| {
-        x.push(frame[ch]);
-        tally.add(frame);
-        Ok(())
-    })
-    .expect("run");
+    let (x, sim) =
+        simulate_channel(&spec, case.analysis.channel, &ProgressBar::hidden()).expect("run");
     let fs = spec.fs_hz;
-    let noise = spec.noise.as_ref().expect("the case adds noise");
-    NoisePlan::new(noise, spec.seed, &tally)
-        .expect("noise")
-        .add_to_channel(ch, &mut x, |i| sim.speed().speed_rpm(i as f64 / fs));
     let o = sim.orders();
     let fault_order = axlebox::simulation::expected_fault_order(spec.fault, variant, &o)
         .expect("a faulty bearing");

@@ -16,6 +16,6 @@ pub use checks::{case_family, evaluate, Results};
 pub use error::ReplicationError;
 pub use outcome::{CaseOutcome, CheckOutcome, RunOutcome, SpeedComparison};
 pub use pages::write_pages;
-pub use runner::{run_all, Progress, RunOptions};
+pub use runner::{run_all, simulate_channel, Progress, RunOptions};
 pub use speed::{estimate_speed, scored_rel_rms, EstimatedSpeed};
 pub use summary::{replicate, select_cases, Summary, SummaryCase, SummaryCheck};

@@ -123,8 +123,9 @@ fn channel_name(c: AnalysedChannel) -> &'static str {
 }
 
 /// Simulates `spec` and returns the analysed channel (noise added when the
-/// spec asks for it) and the simulation.
-fn simulate_channel(
+/// spec asks for it) and the simulation: the record a replication run
+/// analyses.
+pub fn simulate_channel(
     spec: &SimulationSpec,
     channel: AnalysedChannel,
     bar: &ProgressBar,
