@@ -3,15 +3,13 @@
 //! ASCII files equal the converted WAVs after f32 rounding. Skipped, with a
 //! message, when the data is absent.
 
+#[path = "../examples/validate_realdata/realdata.rs"]
+mod realdata;
+
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 use axlebox::io::{list_channels, read_recording, ChannelSelector, ReadOptions, RecordingError};
-
-/// The project's location of the data (repository root's sibling
-/// `shared/`); `AXLEBOX_REALDATA` overrides it, e.g. for a git worktree
-/// that is not a sibling of `shared/`.
-const REALDATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/realdata");
 
 /// CWRU's 12k drive-end sets are sampled at 12 kHz (CWRU Bearing Data
 /// Center); the .mat files do not store it.
@@ -22,9 +20,7 @@ const IMS_FS_HZ: f64 = 20_000.0;
 const MFPT_FS_HZ: f64 = 48_828.0;
 
 fn realdata() -> Option<PathBuf> {
-    let root = std::env::var_os("AXLEBOX_REALDATA")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(REALDATA));
+    let root = realdata::realdata_dir();
     if root.join("manifest.csv").is_file() {
         Some(root)
     } else {

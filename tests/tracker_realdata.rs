@@ -12,6 +12,9 @@
 //! line, measured here independently (peak of the raw spectrum within ±3 %
 //! of 25 Hz), and their error against the nominal value is reported too.
 
+#[path = "../examples/validate_realdata/realdata.rs"]
+mod realdata;
+
 use std::path::Path;
 
 use axlebox::bearing::Preset;
@@ -217,11 +220,7 @@ fn shaft_line_rpm(x: &[f64], fs_hz: f64, nominal_rpm: f64) -> f64 {
 
 #[test]
 fn constant_speed_recordings_within_one_percent() {
-    // `AXLEBOX_REALDATA` overrides the default location (a git worktree is
-    // not beside `shared/`).
-    let root = std::env::var_os("AXLEBOX_REALDATA")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/realdata").into());
+    let root = realdata::realdata_dir();
     let dir: &Path = &root.join("converted");
     if !dir.exists() {
         println!("skipped: {} is absent", dir.display());

@@ -1,4 +1,5 @@
-//! Shared by `examples/validate_realdata` and `tests/analyze_realdata.rs`:
+//! Shared by `examples/validate_realdata` and the real-data tests
+//! (`tests/{analyze,io,tracker}_realdata.rs`):
 //! runs the analysis on every vibration file of `shared/realdata` with its
 //! manifest rpm and bearing orders.
 
