@@ -366,20 +366,19 @@ pub(crate) fn envelope_shaft_credit(env: f32, raw: f32, pairs: f32) -> f32 {
     env.min(raw.max(pairs).max(0.0))
 }
 
-/// The fault family with the most evidence along the confident ridge.
+/// The fault family with the most evidence along the confident ridge, from
+/// each frame's [`Comb::family_evidence`] at the ridge.
 pub(crate) fn dominant_family(
     comb: &Comb,
-    tfrs: &[Tfr],
-    path: &[usize],
-    j0: usize,
+    ridge_evidence: &[[f32; 6]],
     flags: &[super::RowFlag],
 ) -> Family {
     let mut total = [0.0f64; 6];
-    for (f, (&p, flag)) in path.iter().zip(flags).enumerate() {
+    for (ev, flag) in ridge_evidence.iter().zip(flags) {
         if *flag != super::RowFlag::Confident {
             continue;
         }
-        for (t, e) in total.iter_mut().zip(comb.family_evidence(tfrs, f, j0 + p)) {
+        for (t, &e) in total.iter_mut().zip(ev) {
             *t += e as f64;
         }
     }

@@ -210,16 +210,21 @@ pub fn track(
         });
         frame_flag.push(flag);
     }
-    let dominant = dominant_family(&comb, &tfrs, &path, j0, &frame_flag);
     let ridge: Vec<usize> = path.iter().map(|&p| j0 + p).collect();
-    // The fault family that explains the ridge in each frame: the comb
-    // takes the best one per candidate, so it may change along the record.
-    let frame_family: Vec<Family> = ridge
+    // Each family's evidence at the ridge, frame by frame (first-pass TFRs).
+    let ridge_evidence: Vec<[f32; 6]> = ridge
         .iter()
         .enumerate()
-        .map(|(f, &j)| strongest_fault(&comb, &comb.family_evidence(&tfrs, f, j)))
+        .map(|(f, &j)| comb.family_evidence(&tfrs, f, j))
         .collect();
-    let shaft_evidence = shaft_corroboration(&comb, &tfrs, &ridge, &frame_flag);
+    let dominant = dominant_family(&comb, &ridge_evidence, &frame_flag);
+    // The fault family that explains the ridge in each frame: the comb
+    // takes the best one per candidate, so it may change along the record.
+    let frame_family: Vec<Family> = ridge_evidence
+        .iter()
+        .map(|ev| strongest_fault(&comb, ev))
+        .collect();
+    let shaft_evidence = shaft_corroboration(&ridge_evidence, &frame_flag);
     let scale_rival = strongest_rival(&ScaleInput {
         lik: &lik,
         grid: &grid,

@@ -22,8 +22,7 @@
 
 use crate::bearing::CharacteristicOrders;
 
-use super::comb::{envelope_shaft_credit, Comb, Family, SpeedGrid};
-use super::tfr::Tfr;
+use super::comb::{envelope_shaft_credit, Family, SpeedGrid};
 use super::RowFlag;
 
 /// Smallest mean z-score margin of the ridge over its strongest scale copy
@@ -134,23 +133,18 @@ pub(crate) fn strongest_rival(input: &ScaleInput) -> Option<ScaleRival> {
         .min_by(|a, b| a.margin_z.total_cmp(&b.margin_z))
 }
 
-/// Mean shaft evidence at the confident frames of `ridge` (first-pass
-/// TFRs): raw shaft lines plus the envelope's, credited as the comb credits
-/// them but with no sideband pairs: [`MIN_SHAFT_EVIDENCE`] was measured on
-/// shaft lines alone, and the sidebands already count in the ridge's
-/// margin over its scale copies. Zero without a confident frame.
-pub(crate) fn shaft_corroboration(
-    comb: &Comb,
-    tfrs: &[Tfr],
-    ridge: &[usize],
-    flags: &[RowFlag],
-) -> f64 {
+/// Mean shaft evidence at the confident frames of the ridge, from each
+/// frame's [`super::comb::Comb::family_evidence`] there (first-pass TFRs):
+/// raw shaft lines plus the envelope's, credited as the comb credits them
+/// but with no sideband pairs: [`MIN_SHAFT_EVIDENCE`] was measured on shaft
+/// lines alone, and the sidebands already count in the ridge's margin over
+/// its scale copies. Zero without a confident frame.
+pub(crate) fn shaft_corroboration(ridge_evidence: &[[f32; 6]], flags: &[RowFlag]) -> f64 {
     let (mut sum, mut n) = (0.0, 0usize);
-    for (f, (&j, flag)) in ridge.iter().zip(flags).enumerate() {
+    for (ev, flag) in ridge_evidence.iter().zip(flags) {
         if *flag != RowFlag::Confident {
             continue;
         }
-        let ev = comb.family_evidence(tfrs, f, j);
         sum += (ev[0] + envelope_shaft_credit(ev[1], ev[0], 0.0)) as f64;
         n += 1;
     }
