@@ -7,7 +7,7 @@ use crate::speed::{ShaftState, SpeedProfile};
 use super::contact::{bearing_force, ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
 use super::roller_loop::RollerSet;
-use super::trig::sin_cos;
+use crate::speed::trig::sin_cos;
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
 use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant, STATE_LEN};
 

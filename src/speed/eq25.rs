@@ -11,6 +11,8 @@
 //! the continuous variant uses sin(0.8π (t − 2.5)), which is back at 1600 rpm
 //! at t = 5 s. After 7.5 s the shaft is at rest.
 
+use super::trig::sin_cos;
+
 /// Which reading of Eq. 25.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -89,7 +91,9 @@ impl Eq25 {
             (RAMP_RPM_PER_S * t, RAMP_RPM_PER_S, area)
         } else if t <= STAGE3_START_S {
             let u = t - STAGE2_START_S;
-            let (s, c) = (self.k * u).sin_cos();
+            // The portable sin_cos: the RHS evaluates this at every stage, and
+            // libm's last bit depends on the CPU.
+            let (s, c) = sin_cos(self.k * u);
             let rpm = MID_MEAN_RPM + MID_AMPLITUDE_RPM * s;
             let accel = MID_AMPLITUDE_RPM * self.k * c;
             let area = self.area_at_2_5 + MID_MEAN_RPM * u + MID_AMPLITUDE_RPM / self.k * (1.0 - c);

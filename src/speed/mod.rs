@@ -11,6 +11,7 @@ mod polynomial;
 mod sinusoid;
 mod spec;
 mod tabulated;
+pub(crate) mod trig;
 
 pub use eq25::{Eq25, Eq25Variant};
 pub use error::SpeedError;

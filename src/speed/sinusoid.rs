@@ -1,5 +1,7 @@
 //! Sinusoidal speed oscillation: ω(t) = mean + amplitude · sin(2π f t + φ).
 
+use super::trig::sin_cos;
+
 use super::SpeedError;
 
 /// A speed oscillating about a mean; never reverses (amplitude ≤ mean).
@@ -54,7 +56,8 @@ impl Sinusoid {
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
         let w = std::f64::consts::TAU * self.frequency_hz;
-        let (s, c) = (w * t + self.phase_rad).sin_cos();
+        // The portable sin_cos, as in Eq. 25: same bits on every CPU.
+        let (s, c) = sin_cos(w * t + self.phase_rad);
         let rpm = self.mean_rpm + self.amplitude_rpm * s;
         let accel = self.amplitude_rpm * w * c;
         let area = self.mean_rpm * t + self.amplitude_rpm / w * (self.phase_rad.cos() - c);

@@ -1,7 +1,9 @@
-//! sin and cos together, in plain f64 arithmetic, for the right-hand side.
+//! sin and cos together, in plain f64 arithmetic, for the right-hand side
+//! and the speed profiles it evaluates.
 //!
-//! Every right-hand-side call needs the roller set's direction and the
-//! unbalance phase; libm's `sin_cos` was a tenth of the simulator's time and
+//! Every right-hand-side call needs the roller set's direction, the
+//! unbalance phase and (Eq. 25's middle stage, the sinusoid) the profile's
+//! own sine; libm's `sin_cos` was a tenth of the simulator's time and
 //! picks a different code path per CPU (glibc chooses FMA or not at run
 //! time), so its last bit is not the same on every machine. This one is the
 //! same IEEE operations everywhere, so a case gives the same bits on any
@@ -75,15 +77,20 @@ fn kernel(r: f64) -> (f64, f64) {
         1.0 / 20_922_789_888_000.0,
         -1.0 / 6_402_373_705_728_000.0,
     ];
-    let mut ps = S[7];
-    let mut pc = C[7];
-    for k in (0..7).rev() {
-        ps = S[k] + z * ps;
-        pc = C[k] + z * pc;
-    }
+    // Estrin's scheme: the RHS waits on this polynomial, and Horner's
+    // seven dependent multiply-adds were its longest chain.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let estrin = |p: &[f64; 8]| {
+        let q0 = (p[0] + p[1] * z) + z2 * (p[2] + p[3] * z);
+        let q1 = (p[4] + p[5] * z) + z2 * (p[6] + p[7] * z);
+        q0 + z4 * q1
+    };
+    let ps = estrin(&S);
+    let pc = estrin(&C);
     let sin = r + (r * z) * ps;
     // 1 − z/2 first, then the small rest: keeps cos within an ulp near π/4.
-    let cos = (1.0 - 0.5 * z) + (z * z) * pc;
+    let cos = (1.0 - 0.5 * z) + z2 * pc;
     (sin, cos)
 }
 
