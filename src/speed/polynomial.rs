@@ -36,9 +36,14 @@ pub enum BelowZero {
 pub struct Polynomial {
     /// Coefficients, highest power first (the paper's order), rpm/sᵏ.
     coefficients_rpm: Vec<f64>,
+    /// Derivative coefficients, highest power first, rpm/sᵏ⁺¹ (precomputed:
+    /// the right-hand side evaluates the profile at every stage).
+    derivative_rpm_per_s: Vec<f64>,
     /// Antiderivative coefficients, highest power first, rpm·s/sᵏ.
     antiderivative: Vec<f64>,
-    /// Start, end and area-before-start of each interval where f ≥ 0.
+    /// Start and end of each interval where f ≥ 0, and the area before its
+    /// start minus the antiderivative at its start, rpm·s, so that the area
+    /// to t inside it is that offset plus the antiderivative at t.
     positive: Vec<(f64, f64, f64)>,
     span_s: f64,
 }
@@ -119,12 +124,18 @@ impl Polynomial {
         for w in boundaries.windows(2) {
             let (a, b) = (w[0], w[1]);
             if b > a && f(0.5 * (a + b)) >= 0.0 {
-                positive.push((a, b, area));
+                positive.push((a, b, area - big_f(a)));
                 area += big_f(b) - big_f(a);
             }
         }
+        let derivative_rpm_per_s = coefficients_rpm[..n - 1]
+            .iter()
+            .enumerate()
+            .map(|(i, c)| c * (n - 1 - i) as f64)
+            .collect();
         Ok(Self {
             coefficients_rpm,
+            derivative_rpm_per_s,
             antiderivative,
             positive,
             span_s,
@@ -144,20 +155,14 @@ impl Polynomial {
     /// (rpm, rpm/s, ∫ rpm dt in rpm·s) at `t`.
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
-        let c = &self.coefficients_rpm;
-        let n = c.len();
-        let rpm = horner(c, t);
-        let mut slope = 0.0;
-        for (i, ck) in c[..n - 1].iter().enumerate() {
-            slope = slope * t + ck * (n - 1 - i) as f64;
-        }
-        let big_f = |x: f64| horner(&self.antiderivative, x);
+        let rpm = horner(&self.coefficients_rpm, t);
+        let slope = horner(&self.derivative_rpm_per_s, t);
         let mut area = 0.0;
-        for &(a, b, before) in &self.positive {
+        for &(a, b, offset) in &self.positive {
             if t < a {
                 break;
             }
-            area = before + big_f(t.min(b)) - big_f(a);
+            area = offset + horner(&self.antiderivative, t.min(b));
         }
         if rpm < 0.0 {
             (0.0, 0.0, area)
