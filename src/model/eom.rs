@@ -7,9 +7,9 @@ use crate::speed::{ShaftState, SpeedProfile};
 use super::contact::{bearing_force, ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
 use super::roller_loop::RollerSet;
-use crate::speed::trig::sin_cos;
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
 use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant, STATE_LEN};
+use crate::speed::trig::sin_cos;
 
 /// How the fault's angular reference moves, resolved once at construction.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,6 +60,18 @@ pub struct BearingModel {
     outer_load_n: f64,
     /// Whether φ's sine and cosine are needed (exact unbalance or turning fault).
     needs_shaft_trig: bool,
+    /// 1/m of the shaft, inner ring, outer ring and resonator, 1/kg: twelve
+    /// divisions per call were a fifth of the RHS body's time.
+    inverse_mass_per_kg: InverseMasses,
+}
+
+/// Reciprocal masses, 1/kg (see [`BearingModel::rhs`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct InverseMasses {
+    shaft: f64,
+    inner_ring: f64,
+    outer_ring: f64,
+    resonator: f64,
 }
 
 impl BearingModel {
@@ -140,6 +152,12 @@ impl BearingModel {
             },
             needs_shaft_trig: (rules.unbalance == Unbalance::ExactAngle && unbalance_kg_m > 0.0)
                 || matches!(motion, FaultMotion::TurningRace { .. }),
+            inverse_mass_per_kg: InverseMasses {
+                shaft: 1.0 / params.shaft.shaft_mass_kg,
+                inner_ring: 1.0 / params.rings.inner_ring_mass_kg,
+                outer_ring: 1.0 / params.rings.outer_ring_mass_kg,
+                resonator: 1.0 / params.resonator.resonator_mass_kg,
+            },
             params,
             fault,
             fault_geometry,
@@ -315,23 +333,25 @@ impl OdeSystem<STATE_LEN> for BearingModel {
         );
 
         let p = &self.params;
-        let (mc, k, c) = (
-            p.shaft.shaft_mass_kg,
+        let InverseMasses {
+            shaft: inv_mc,
+            inner_ring: inv_m1,
+            outer_ring: inv_m2,
+            resonator: inv_mb,
+        } = self.inverse_mass_per_kg;
+        let (k, c) = (
             p.shaft.shaft_stiffness_n_per_m,
             p.shaft.shaft_damping_n_s_per_m,
         );
-        let (m1, k1, c1) = (
-            p.rings.inner_ring_mass_kg,
+        let (k1, c1) = (
             p.rings.inner_ring_stiffness_n_per_m,
             p.rings.inner_ring_damping_n_s_per_m,
         );
-        let (m2, k2, c2) = (
-            p.rings.outer_ring_mass_kg,
+        let (k2, c2) = (
             p.rings.outer_ring_stiffness_n_per_m,
             p.rings.outer_ring_damping_n_s_per_m,
         );
-        let (mb, kb, cb) = (
-            p.resonator.resonator_mass_kg,
+        let (kb, cb) = (
             p.resonator.resonator_stiffness_n_per_m,
             p.resonator.resonator_damping_n_s_per_m,
         );
@@ -341,24 +361,24 @@ impl OdeSystem<STATE_LEN> for BearingModel {
 
         dydt[..12].copy_from_slice(&y[12..]);
         // Eq. 1: shaft centre.
-        dydt[12] = (-c * vxc - k * (xc - xr1) - k * (xc - xl1) + fx_u) / mc;
+        dydt[12] = (-c * vxc - k * (xc - xr1) - k * (xc - xl1) + fx_u) * inv_mc;
         dydt[13] =
-            (-c * vyc - k * (yc - yr1) - k * (yc - yl1) + fy_u) / mc - p.load.gravity_m_per_s2;
+            (-c * vyc - k * (yc - yr1) - k * (yc - yl1) + fy_u) * inv_mc - p.load.gravity_m_per_s2;
         // Eq. 2: right bearing, inner ring then outer ring.
-        dydt[14] = (-c1 * vxr1 - k1 * xr1 + kr * (xc - xr1) - fxr * ci) / m1;
-        dydt[15] = (-c1 * vyr1 - k1 * yr1 + kr * (yc - yr1) - fyr * ci - f_in) / m1;
-        dydt[16] = (-c2 * vxr2 - k2 * xr2 + fxr * co) / m2;
+        dydt[14] = (-c1 * vxr1 - k1 * xr1 + kr * (xc - xr1) - fxr * ci) * inv_m1;
+        dydt[15] = (-c1 * vyr1 - k1 * yr1 + kr * (yc - yr1) - fyr * ci - f_in) * inv_m1;
+        dydt[16] = (-c2 * vxr2 - k2 * xr2 + fxr * co) * inv_m2;
         dydt[17] =
-            (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) / m2;
+            (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) * inv_m2;
         // Eq. 4, first line: right resonator.
-        dydt[18] = (-cb * (vrb - vyr2) - kb * (yrb - yr2)) / mb;
+        dydt[18] = (-cb * (vrb - vyr2) - kb * (yrb - yr2)) * inv_mb;
         // Eq. 3: left bearing.
-        dydt[19] = (-c1 * vxl1 - k1 * xl1 + kr * (xc - xl1) - fxl * ci) / m1;
-        dydt[20] = (-c1 * vyl1 - k1 * yl1 + kr * (yc - yl1) - fyl * ci - f_in) / m1;
-        dydt[21] = (-c2 * vxl2 - k2 * xl2 + fxl * co) / m2;
+        dydt[19] = (-c1 * vxl1 - k1 * xl1 + kr * (xc - xl1) - fxl * ci) * inv_m1;
+        dydt[20] = (-c1 * vyl1 - k1 * yl1 + kr * (yc - yl1) - fyl * ci - f_in) * inv_m1;
+        dydt[21] = (-c2 * vxl2 - k2 * xl2 + fxl * co) * inv_m2;
         dydt[22] =
-            (-(c2 + cb) * vyl2 - (k2 + kb) * yl2 + kb * ylb + cb * vlb + fyl * co + f_out) / m2;
+            (-(c2 + cb) * vyl2 - (k2 + kb) * yl2 + kb * ylb + cb * vlb + fyl * co + f_out) * inv_m2;
         // Eq. 4, second line, with its typo ẏ_rb → ẏ_lb corrected.
-        dydt[23] = (-cb * (vlb - vyl2) - kb * (ylb - yl2)) / mb;
+        dydt[23] = (-cb * (vlb - vyl2) - kb * (ylb - yl2)) * inv_mb;
     }
 }
