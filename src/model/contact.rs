@@ -1,7 +1,7 @@
 //! Roller–race contact: the Hertz power law P = K_t·δ^(10/9) (Eq. 7) and the
 //! per-bearing force sums (Eqs. 6, 8, 16).
 
-use super::roller_loop::{RaceFault, RollerLoad, RollerSet};
+use super::roller_loop::{InstructionSet, RaceFault, RollerLoad, RollerSet, SideLoad, NO_RACE};
 use super::FaultGeometry;
 
 /// The contact exponent n of Eq. 7 (line contact of a roller).
@@ -129,41 +129,55 @@ pub(crate) struct ContactLaw {
     pub clearance_m: f64,
 }
 
-/// Contact force (F_x, F_y) of one bearing on its outer ring, N (Eq. 8):
-/// Σ P_i (cos θ_i, sin θ_i) with δ_i = dx cos θ_i + dy sin θ_i − c0 − c_i
-/// (Eq. 16), dx = x1 − x2, dy = y1 − y2, and P_i only where δ_i > 0.
+/// Contact forces (F_x, F_y) of both bearings on their outer rings, N
+/// (Eq. 8): Σ P_i (cos θ_i, sin θ_i) with δ_i = dx cos θ_i + dy sin θ_i −
+/// c0 − c_i (Eq. 16), dx = x1 − x2, dy = y1 − y2, and P_i only where
+/// δ_i > 0, for `S` bearings (two, or one alone). The bearings' rollers
+/// share the cage direction; entry b of `rules`, `approaches_m` and the
+/// result is bearing b.
+///
+/// # Safety
+/// The CPU must support `path` (see [`RollerSet::forces_on`]).
 #[inline(always)]
-pub(crate) fn bearing_force(
+pub(crate) unsafe fn bearing_forces<const S: usize>(
+    path: InstructionSet,
     set: &RollerSet,
     law: &ContactLaw,
-    rule: &DepthRule,
+    rules: [&DepthRule; S],
     direction: (f64, f64),
-    approach_m: (f64, f64),
-) -> (f64, f64) {
-    let (race, first_roller_depth_m) = match *rule {
-        DepthRule::Healthy => (None, 0.0),
-        DepthRule::Race {
-            cos_centre,
-            sin_centre,
-            geometry,
-        } => (
-            Some(RaceFault {
+    approaches_m: [(f64, f64); S],
+) -> [(f64, f64); S] {
+    let side = |rule: &DepthRule, approach_m| {
+        let (race, first_roller_depth_m) = match *rule {
+            DepthRule::Healthy => (NO_RACE, 0.0),
+            DepthRule::Race {
                 cos_centre,
                 sin_centre,
-                cos_half_arc: geometry.cos_half_arc,
-                depth_m: geometry.depth_m,
-            }),
-            0.0,
-        ),
-        DepthRule::FirstRoller { depth_m } => (None, depth_m),
+                geometry,
+            } => (
+                RaceFault {
+                    cos_centre,
+                    sin_centre,
+                    cos_half_arc: geometry.cos_half_arc,
+                    depth_m: geometry.depth_m,
+                },
+                0.0,
+            ),
+            DepthRule::FirstRoller { depth_m } => (NO_RACE, depth_m),
+        };
+        SideLoad {
+            approach_m,
+            race,
+            first_roller_depth_m,
+        }
     };
-    set.force(&RollerLoad {
+    let load = RollerLoad {
         law: *law,
         direction,
-        approach_m,
-        race,
-        first_roller_depth_m,
-    })
+        sides: std::array::from_fn(|b| side(rules[b], approaches_m[b])),
+    };
+    // SAFETY: the caller's contract.
+    unsafe { set.forces_on(path, &load) }
 }
 
 #[cfg(test)]

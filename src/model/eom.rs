@@ -4,9 +4,9 @@
 use crate::solver::OdeSystem;
 use crate::speed::{ShaftState, SpeedProfile};
 
-use super::contact::{bearing_force, ContactLaw, DepthRule};
+use super::contact::{bearing_forces, ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
-use super::roller_loop::RollerSet;
+use super::roller_loop::{InstructionSet, RollerSet};
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
 use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant, STATE_LEN};
 use crate::speed::trig::sin_cos;
@@ -308,6 +308,53 @@ fn roller_depth(sin_phase: f64, g: &FaultGeometry) -> DepthRule {
 impl OdeSystem<STATE_LEN> for BearingModel {
     #[inline]
     fn rhs(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
+        // The whole right-hand side is compiled once per code path of the
+        // roller loop, so that the loop inlines into it: called across a
+        // target-feature boundary it received its inputs through memory
+        // written a scalar at a time and read a vector at a time, a
+        // store-forwarding stall on every call. No path fuses a multiply
+        // and an add (Rust never contracts), so all give the same bits.
+        match self.rollers.isa() {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
+            InstructionSet::Avx512 => unsafe { self.rhs_avx512(t_s, y, dydt) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
+            InstructionSet::Avx2 => unsafe { self.rhs_avx2(t_s, y, dydt) },
+            // SAFETY: the baseline runs on every CPU.
+            InstructionSet::Baseline => unsafe {
+                self.rhs_body(InstructionSet::Baseline, t_s, y, dydt)
+            },
+        }
+    }
+}
+
+impl BearingModel {
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn rhs_avx512(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
+        self.rhs_body(InstructionSet::Avx512, t_s, y, dydt)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn rhs_avx2(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
+        self.rhs_body(InstructionSet::Avx2, t_s, y, dydt)
+    }
+
+    /// Eqs. 1–4 with the contact forces of Eqs. 5–16, the roller loop on
+    /// `path`.
+    ///
+    /// # Safety
+    /// The CPU must support `path`.
+    #[inline(always)]
+    unsafe fn rhs_body(
+        &self,
+        path: InstructionSet,
+        t_s: f64,
+        y: &[f64; STATE_LEN],
+        dydt: &mut [f64; STATE_LEN],
+    ) {
         let shaft = self.speed.state(t_s);
         let set = self.roller_set_direction(&shaft);
         let trig = self.shaft_trig(&shaft);
@@ -317,19 +364,14 @@ impl OdeSystem<STATE_LEN> for BearingModel {
 
         let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
         let rule_l = self.depth_rule(Side::Left, &shaft, trig, set);
-        let (fxr, fyr) = bearing_force(
+        // SAFETY: the caller's contract.
+        let [(fxr, fyr), (fxl, fyl)] = bearing_forces(
+            path,
             &self.rollers,
             &self.law,
-            &rule_r,
+            [&rule_r, &rule_l],
             set,
-            (xr1 - xr2, yr1 - yr2),
-        );
-        let (fxl, fyl) = bearing_force(
-            &self.rollers,
-            &self.law,
-            &rule_l,
-            set,
-            (xl1 - xl2, yl1 - yl2),
+            [(xr1 - xr2, yr1 - yr2), (xl1 - xl2, yl1 - yl2)],
         );
 
         let p = &self.params;

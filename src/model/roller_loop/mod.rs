@@ -1,13 +1,32 @@
 //! The roller loop of the contact force (Eqs. 6, 8, 16) laid out for SIMD.
 //!
 //! It is the hot loop of the whole simulator: every right-hand-side call
-//! runs it for both bearings. The rollers are padded to a multiple of
-//! [`LANES`] and every lane is computed without a branch (contact or not,
-//! over the fault or not become selects). On x86-64 with AVX2 (detected at
-//! run time, [`InstructionSet`]) the lanes are one 256-bit vector
-//! (`avx2.rs`); elsewhere the same operations run lane by lane. Both paths
-//! do the same IEEE operations in the same order, lane accumulators
-//! included, so they give bit-identical forces (tested).
+//! runs it for both bearings at once. It works in two passes:
+//!
+//! 1. **Deflections.** For each bearing in turn, every roller's approach
+//!    δ_i (Eq. 16, fault drops included) is computed without a branch,
+//!    eight rollers at a time (the set is padded to whole [`LANES`]; a
+//!    padding lane never touches). The rollers that touch (δ_i ≥ the
+//!    smallest normal f64) are packed, in roller order, bearing after
+//!    bearing, into one list.
+//! 2. **Loads.** The power law P = K_t·δ^(10/9) runs over the packed list
+//!    only, eight entries at a time, and each load goes into its bearing's
+//!    sum.
+//!
+//! About half of a bearing's rollers are in the load zone (8 or 9 of the
+//! paper's 17), so packing both bearings' contacts before the power, its
+//! costly part, takes three vectors of eight instead of the five or six
+//! that the rollers' chunks straddle.
+//!
+//! On x86-64 with AVX-512F or AVX2 (detected at run time,
+//! [`InstructionSet`]) the passes use 512- or 256-bit vectors (`avx512.rs`,
+//! `avx2.rs`); elsewhere the same operations run lane by lane
+//! ([`RollerSet::forces_portable`]). Every path does the same IEEE
+//! operations in the same order: packed entry k goes to lane k mod 8 of its
+//! bearing's accumulator, and the lanes are added in a fixed order
+//! ([`lane_total`]). So all paths give the same bits (tested).
+
+use std::mem::MaybeUninit;
 
 use super::contact::{pow_10_9_normal, ContactLaw};
 use super::MAX_ROLLERS;
@@ -16,12 +35,19 @@ use super::MAX_ROLLERS;
 mod avx2;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
+#[cfg(test)]
+mod tests;
 
-/// Rollers evaluated side by side: one AVX-512 vector of eight f64, or two
-/// AVX2 vectors of four. Every path accumulates lane l over rollers l,
-/// l + 8, … and adds the lanes in the same order ([`lane_total`]), which is
-/// what makes them agree bit for bit.
+/// Rollers (and packed contacts) evaluated side by side: one AVX-512 vector
+/// of eight f64, or two AVX2 vectors of four.
 pub(crate) const LANES: usize = 8;
+
+/// Bearings one call handles at most (the model has two).
+pub(crate) const MAX_SIDES: usize = 2;
+
+/// Length of each packed list: every roller of both bearings, plus one
+/// vector of slack, because entries are written a whole vector at a time.
+const PACK_LEN: usize = MAX_SIDES * MAX_ROLLERS + LANES;
 
 /// Extra gap given to the padding lanes, m: far beyond any deflection the
 /// solver's runaway bound allows, so a padding lane never touches.
@@ -66,18 +92,34 @@ pub(crate) struct RaceFault {
     pub depth_m: f64,
 }
 
-/// Everything one bearing's force sum needs at one instant.
+/// A race test no roller passes (healthy bearing or roller defect): the
+/// projection of a unit direction never exceeds 2.
+pub(crate) const NO_RACE: RaceFault = RaceFault {
+    cos_centre: 0.0,
+    sin_centre: 0.0,
+    cos_half_arc: 2.0,
+    depth_m: 0.0,
+};
+
+/// One bearing's share of a force evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct RollerLoad {
+pub(crate) struct SideLoad {
+    /// Inner-ring minus outer-ring displacement (dx, dy), m.
+    pub approach_m: (f64, f64),
+    /// The race fault of this bearing ([`NO_RACE`] if none).
+    pub race: RaceFault,
+    /// Drop of roller 1 by its own defect at this instant, m (Eq. 14).
+    pub first_roller_depth_m: f64,
+}
+
+/// Everything `S` bearings' force sums need at one instant. The bearings
+/// share the contact law and the roller set's direction (one cage angle).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RollerLoad<const S: usize> {
     pub law: ContactLaw,
     /// (cos, sin) of roller 1's angle.
     pub direction: (f64, f64),
-    /// Inner-ring minus outer-ring displacement (dx, dy), m.
-    pub approach_m: (f64, f64),
-    /// A race fault in this bearing, if any.
-    pub race: Option<RaceFault>,
-    /// Drop of roller 1 by its own defect at this instant, m (Eq. 14).
-    pub first_roller_depth_m: f64,
+    pub sides: [SideLoad; S],
 }
 
 /// Per-roller constants of a roller set: cos and sin of the pitch offsets
@@ -129,6 +171,12 @@ impl RollerSet {
         }
     }
 
+    /// The code path this set runs on.
+    #[inline(always)]
+    pub fn isa(&self) -> InstructionSet {
+        self.isa
+    }
+
     /// cos θ_i, sin θ_i of roller `i` (0-based) when roller 1 is at the angle
     /// whose cosine and sine are `cos_set`, `sin_set`.
     #[inline(always)]
@@ -137,87 +185,170 @@ impl RollerSet {
         (cos_set * oc - sin_set * os, sin_set * oc + cos_set * os)
     }
 
-    /// Σ P_i (cos θ_i, sin θ_i), N, on the fastest code path.
-    #[inline(always)]
-    pub fn force(&self, load: &RollerLoad) -> (f64, f64) {
-        match (self.isa, load.race) {
+    /// Σ P_i (cos θ_i, sin θ_i), N, of each of the `S` ≤ [`MAX_SIDES`]
+    /// bearings, on this set's code path: the safe entry the tests compare
+    /// paths through (the right-hand side, compiled per path, calls
+    /// [`Self::forces_on`]).
+    #[cfg(test)]
+    pub fn forces<const S: usize>(&self, load: &RollerLoad<S>) -> [(f64, f64); S] {
+        const { assert!(S >= 1 && S <= MAX_SIDES) };
+        match self.isa {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
-            (InstructionSet::Avx2, Some(race)) => unsafe { self.sum_avx2::<true>(load, race) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: as above.
-            (InstructionSet::Avx2, None) => unsafe { self.sum_avx2::<false>(load, NO_RACE) },
+            InstructionSet::Avx2 => unsafe { avx2::forces(self, load) },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
-            (InstructionSet::Avx512, Some(race)) => unsafe {
-                avx512::sum::<true>(self, load, race)
-            },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: as above.
-            (InstructionSet::Avx512, None) => unsafe { avx512::sum::<false>(self, load, NO_RACE) },
-            (InstructionSet::Baseline, Some(race)) => self.sum::<true>(load, race),
-            (InstructionSet::Baseline, None) => self.sum::<false>(load, NO_RACE),
+            InstructionSet::Avx512 => unsafe { avx512::forces(self, load) },
+            InstructionSet::Baseline => self.forces_portable(load),
         }
     }
 
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn sum_avx2<const RACE_FAULT: bool>(
-        &self,
-        load: &RollerLoad,
-        race: RaceFault,
-    ) -> (f64, f64) {
-        avx2::sum::<RACE_FAULT>(self, load, race)
-    }
-
-    /// The loop itself, specialised on whether a race fault is tested.
-    /// Lane l accumulates rollers l, l + LANES, …; the lanes are added in a
-    /// fixed order, so the result does not depend on the code path.
+    /// [`Self::forces`] on the code path `path`, inlined into the caller:
+    /// for a caller compiled for that path (the right-hand side's versions),
+    /// where `path` is a constant and the match folds away.
+    ///
+    /// # Safety
+    /// The CPU must support `path` (it must be this set's [`Self::isa`] or
+    /// narrower).
     #[inline(always)]
-    fn sum<const RACE_FAULT: bool>(&self, load: &RollerLoad, race: RaceFault) -> (f64, f64) {
-        let (cos_set, sin_set) = load.direction;
-        let (dx, dy) = load.approach_m;
-        let clearance = load.law.clearance_m;
-        let stiffness = load.law.stiffness_n_per_m_10_9;
-        let first_depth = load.first_roller_depth_m;
-        let n = self.padded;
-        let mut acc_x = [0.0; LANES];
-        let mut acc_y = [0.0; LANES];
-        let chunks = self.offset_cos[..n]
-            .chunks_exact(LANES)
-            .zip(self.offset_sin[..n].chunks_exact(LANES))
-            .zip(self.gap_m[..n].chunks_exact(LANES))
-            .zip(self.first[..n].chunks_exact(LANES));
-        for (((oc, os), gap), first) in chunks {
-            for l in 0..LANES {
-                let c = cos_set * oc[l] - sin_set * os[l];
-                let s = sin_set * oc[l] + cos_set * os[l];
-                let mut delta = dx * c + dy * s - clearance - gap[l] - first[l] * first_depth;
-                if RACE_FAULT {
-                    let over = c * race.cos_centre + s * race.sin_centre > race.cos_half_arc;
-                    delta -= if over { race.depth_m } else { 0.0 };
-                }
-                // A deflection below the smallest normal f64 (2.2e-308 m)
-                // carries < 1e-330 N: counted as no contact, so the power
-                // only ever sees normal numbers.
-                let touching = delta >= f64::MIN_POSITIVE;
-                let p = stiffness * pow_10_9_normal(if touching { delta } else { 1.0 });
-                let p = if touching { p } else { 0.0 };
-                acc_x[l] += p * c;
-                acc_y[l] += p * s;
-            }
+    pub unsafe fn forces_on<const S: usize>(
+        &self,
+        path: InstructionSet,
+        load: &RollerLoad<S>,
+    ) -> [(f64, f64); S] {
+        const { assert!(S >= 1 && S <= MAX_SIDES) };
+        match path {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the caller's contract.
+            InstructionSet::Avx2 => unsafe { avx2::forces_inline(self, load) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the caller's contract.
+            InstructionSet::Avx512 => unsafe { avx512::forces_inline(self, load) },
+            InstructionSet::Baseline => self.forces_portable(load),
         }
-        (lane_total(&acc_x), lane_total(&acc_y))
+    }
+
+    /// The reference path, one lane at a time: the operations every SIMD
+    /// path reproduces.
+    pub(super) fn forces_portable<const S: usize>(&self, load: &RollerLoad<S>) -> [(f64, f64); S] {
+        let mut pack = Pack::new();
+        let (cos_set, sin_set) = load.direction;
+        for (b, side) in load.sides.iter().enumerate() {
+            for i in 0..self.padded {
+                let (c, s) = self.direction(i, cos_set, sin_set);
+                let delta = deflection(side, &load.law, c, s, self.gap_m[i], self.first[i]);
+                if delta >= f64::MIN_POSITIVE {
+                    // SAFETY: at most S·padded ≤ PACK_LEN entries are pushed.
+                    unsafe { pack.write(pack.len, [delta, c, s]) };
+                    pack.len += 1;
+                }
+            }
+            pack.ends[b] = pack.len;
+        }
+        pack.zero_tail();
+        let mut acc = [[[0.0; LANES]; 2]; S];
+        let mut start = 0;
+        for (b, acc) in acc.iter_mut().enumerate() {
+            for k in start..pack.ends[b] {
+                // SAFETY: k < len, written above.
+                let [delta, c, s] = unsafe { pack.read(k) };
+                let p = load.law.stiffness_n_per_m_10_9 * pow_10_9_normal(delta);
+                acc[0][k % LANES] += p * c;
+                acc[1][k % LANES] += p * s;
+            }
+            start = pack.ends[b];
+        }
+        acc.map(|[x, y]| (lane_total(&x), lane_total(&y)))
     }
 }
 
-/// A race test no roller passes (healthy bearing or roller defect).
-pub(super) const NO_RACE: RaceFault = RaceFault {
-    cos_centre: 0.0,
-    sin_centre: 0.0,
-    cos_half_arc: 2.0,
-    depth_m: 0.0,
-};
+/// Approach of a roller at direction (c, s) of one bearing, m (Eq. 16),
+/// in the operation order every path uses: projection, clearance, padding
+/// gap, roller-1 defect, then the race fault.
+#[inline(always)]
+fn deflection(side: &SideLoad, law: &ContactLaw, c: f64, s: f64, gap: f64, first: f64) -> f64 {
+    let (dx, dy) = side.approach_m;
+    let race = side.race;
+    let mut delta = dx * c + dy * s - law.clearance_m - gap - first * side.first_roller_depth_m;
+    let over = c * race.cos_centre + s * race.sin_centre > race.cos_half_arc;
+    delta -= if over { race.depth_m } else { 0.0 };
+    delta
+}
+
+/// The packed contacts: deflection, cos and sin of each touching roller,
+/// bearing after bearing, and where each bearing's entries end.
+///
+/// The lists are left uninitialised (the right-hand side must not pay for
+/// clearing 3 kB per call); every entry is written before it is read,
+/// and [`Pack::zero_tail`] writes the vector after the last entry, so a
+/// whole-vector read of the final, partial group touches only written
+/// memory.
+pub(super) struct Pack {
+    lists: [MaybeUninit<[f64; PACK_LEN]>; 3],
+    pub len: usize,
+    pub ends: [usize; MAX_SIDES],
+}
+
+impl Pack {
+    #[inline(always)]
+    pub fn new() -> Self {
+        Self {
+            lists: [MaybeUninit::uninit(); 3],
+            len: 0,
+            ends: [0; MAX_SIDES],
+        }
+    }
+
+    /// Pointer to entry `k` of list `q` (0 deflection, 1 cos, 2 sin).
+    #[inline(always)]
+    pub fn ptr(&mut self, q: usize, k: usize) -> *mut f64 {
+        debug_assert!(k < PACK_LEN);
+        // SAFETY: k < PACK_LEN keeps the pointer inside the list.
+        unsafe { (self.lists[q].as_mut_ptr() as *mut f64).add(k) }
+    }
+
+    /// # Safety
+    /// `k` < [`PACK_LEN`].
+    #[inline(always)]
+    unsafe fn write(&mut self, k: usize, v: [f64; 3]) {
+        for (q, v) in v.into_iter().enumerate() {
+            self.ptr(q, k).write(v);
+        }
+    }
+
+    /// # Safety
+    /// Entry `k` must have been written.
+    #[inline(always)]
+    unsafe fn read(&mut self, k: usize) -> [f64; 3] {
+        [0, 1, 2].map(|q| self.ptr(q, k).read())
+    }
+
+    /// Zeros the [`LANES`] entries after the last one.
+    #[inline(always)]
+    pub fn zero_tail(&mut self) {
+        let len = self.len;
+        debug_assert!(len + LANES <= PACK_LEN);
+        for q in 0..3 {
+            for l in 0..LANES {
+                // SAFETY: len + LANES ≤ PACK_LEN (len ≤ S·padded).
+                unsafe { self.ptr(q, len + l).write(0.0) };
+            }
+        }
+    }
+}
+
+/// Lanes `l` of the packed group starting at entry `j` with
+/// `lo` ≤ j + l < `hi`, as a bit mask.
+#[inline(always)]
+pub(super) fn range_mask(lo: usize, hi: usize, j: usize) -> u8 {
+    let below = |end: usize| -> u8 {
+        match end.saturating_sub(j) {
+            n if n >= LANES => u8::MAX,
+            n => (1u8 << n) - 1,
+        }
+    };
+    below(hi) & !below(lo)
+}
 
 /// Σ of the eight lanes in a fixed order: lanes l and l + 4 first (one
 /// vector add of two 4-lane halves on the SIMD paths), then by pairs.
@@ -236,122 +367,4 @@ pub(super) fn lane_total(acc: &[f64; LANES]) -> f64 {
 #[inline(always)]
 pub(super) fn quad_total(q: &[f64; 4]) -> f64 {
     (q[0] + q[2]) + (q[1] + q[3])
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::contact::pow_10_9;
-
-    #[test]
-    fn roller_directions_are_unit_and_evenly_spaced() {
-        let set = RollerSet::new(17);
-        let (s, c) = 0.3f64.sin_cos();
-        for i in 0..17 {
-            let (ci, si) = set.direction(i, c, s);
-            let theta = 0.3 + std::f64::consts::TAU * i as f64 / 17.0;
-            assert!((ci - theta.cos()).abs() < 1e-15 && (si - theta.sin()).abs() < 1e-15);
-        }
-    }
-
-    /// The branchy one-roller-at-a-time sum the lane loop replaced.
-    fn reference_sum(set: &RollerSet, load: &RollerLoad) -> (f64, f64) {
-        let (mut fx, mut fy) = (0.0, 0.0);
-        for i in 0..set.count {
-            let (c, s) = set.direction(i, load.direction.0, load.direction.1);
-            let mut delta = load.approach_m.0 * c + load.approach_m.1 * s - load.law.clearance_m;
-            if let Some(r) = load.race {
-                if c * r.cos_centre + s * r.sin_centre > r.cos_half_arc {
-                    delta -= r.depth_m;
-                }
-            }
-            if i == 0 {
-                delta -= load.first_roller_depth_m;
-            }
-            if delta > 0.0 {
-                let p = load.law.stiffness_n_per_m_10_9 * pow_10_9(delta);
-                fx += p * c;
-                fy += p * s;
-            }
-        }
-        (fx, fy)
-    }
-
-    /// Loads over many roller angles, approaches and fault settings.
-    fn loads() -> Vec<RollerLoad> {
-        let law = ContactLaw {
-            stiffness_n_per_m_10_9: 1.55e10,
-            clearance_m: 2e-6,
-        };
-        let mut out = Vec::new();
-        for k in 0..200 {
-            let angle = 0.0317 * k as f64;
-            let (s, c) = angle.sin_cos();
-            let approach_m = (3e-6 * (1.7 * angle).cos(), -2e-5 + 1e-6 * angle.sin());
-            let race = (k % 3 == 0).then_some(RaceFault {
-                cos_centre: 0.0,
-                sin_centre: -1.0,
-                cos_half_arc: 0.99,
-                depth_m: 4e-6,
-            });
-            out.push(RollerLoad {
-                law,
-                direction: (c, s),
-                approach_m,
-                race,
-                first_roller_depth_m: if k % 3 == 1 { 5e-6 } else { 0.0 },
-            });
-        }
-        out
-    }
-
-    /// Relative force agreement with the one-roller-at-a-time reference:
-    /// the two differ only in summation order (≤ 17 terms of one sign per
-    /// axis), a few ulp.
-    const SUM_ORDER_REL_TOL: f64 = 1e-13;
-
-    #[test]
-    fn lane_loop_matches_the_roller_by_roller_sum() {
-        for count in [3, 8, 9, 17, 64] {
-            let set = RollerSet::new(count);
-            for load in loads() {
-                let (fx, fy) = set.force(&load);
-                let (rx, ry) = reference_sum(&set, &load);
-                let scale = rx.hypot(ry).max(1e-300);
-                assert!(
-                    (fx - rx).abs() <= SUM_ORDER_REL_TOL * scale
-                        && (fy - ry).abs() <= SUM_ORDER_REL_TOL * scale,
-                    "N0 = {count}: ({fx}, {fy}) vs ({rx}, {ry})"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn every_code_path_gives_the_same_bits() {
-        let mut paths = vec![InstructionSet::Baseline];
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx2") {
-                paths.push(InstructionSet::Avx2);
-            }
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                paths.push(InstructionSet::Avx512);
-            }
-        }
-        for count in [3, 17, 64] {
-            let baseline = RollerSet::with_isa(count, InstructionSet::Baseline);
-            for &isa in &paths[1..] {
-                let set = RollerSet::with_isa(count, isa);
-                for load in loads() {
-                    assert_eq!(
-                        baseline.force(&load),
-                        set.force(&load),
-                        "{isa:?}, N0 = {count}"
-                    );
-                }
-            }
-        }
-        println!("code paths compared: {paths:?}");
-    }
 }
