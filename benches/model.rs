@@ -1,12 +1,14 @@
-//! Cost of the model's right-hand side: one evaluation (paper and consistent
-//! variants, outer fault, mid-profile state), the contact power law against
-//! its alternatives, and 0.1 s of the Eq. 25 outer-fault case with a plain
-//! RK4 at 1/512000 s (51 200 steps, 204 800 evaluations).
+//! Cost of the model's right-hand side: one evaluation and one right-bearing
+//! sample derivative (paper and consistent variants, outer fault,
+//! mid-profile state), the contact power law against its alternatives, and
+//! 0.1 s of the Eq. 25 outer-fault case with a plain RK4 at 1/512000 s
+//! (51 200 steps, 204 800 evaluations).
 
 use std::hint::black_box;
 
 use axlebox::model::{
-    pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, FaultKind, ModelParams, Variant,
+    pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, FaultKind, ModelParams,
+    SampledBearings, Variant,
 };
 use axlebox::solver::OdeSystem;
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
@@ -67,6 +69,15 @@ fn bench_rhs(c: &mut Criterion) {
         group.bench_function(format!("{}_outer", variant.name()), |b| {
             b.iter(|| {
                 m.rhs(black_box(t), black_box(&y), &mut dydt);
+                black_box(&dydt);
+            })
+        });
+        // The per-sample derivative a replication run takes at every output
+        // time: the right bearing's accelerations only.
+        let right = m.clone().with_sampled_bearings(SampledBearings::RightOnly);
+        group.bench_function(format!("{}_outer_sample_right", variant.name()), |b| {
+            b.iter(|| {
+                right.sample_rhs(black_box(t), black_box(&y), &mut dydt);
                 black_box(&dydt);
             })
         });

@@ -63,6 +63,26 @@ pub struct BearingModel {
     /// 1/m of the shaft, inner ring, outer ring and resonator, 1/kg: twelve
     /// divisions per call were a fifth of the RHS body's time.
     inverse_mass_per_kg: InverseMasses,
+    /// Whose accelerations the per-sample derivative computes.
+    sampled: SampledBearings,
+}
+
+/// The bearings whose channels an output sample needs.
+///
+/// The integrator always steps the whole model; this only decides how much
+/// of the derivative [`OdeSystem::sample_rhs`] computes for the sink: a
+/// replication run that analyses one right-bearing channel need not pay
+/// for the left bearing's contact forces at every one of 3.84 M samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SampledBearings {
+    /// The full derivative (every channel).
+    #[default]
+    Both,
+    /// Only the right bearing's outer-ring and resonator accelerations
+    /// (`dydt` of the right outer ring x, y and resonator y); every other
+    /// component of the sample's derivative is NaN. Those three are the same
+    /// bits as the full derivative's.
+    RightOnly,
 }
 
 /// Reciprocal masses, 1/kg (see [`BearingModel::rhs`]).
@@ -158,12 +178,25 @@ impl BearingModel {
                 outer_ring: 1.0 / params.rings.outer_ring_mass_kg,
                 resonator: 1.0 / params.resonator.resonator_mass_kg,
             },
+            sampled: SampledBearings::Both,
             params,
             fault,
             fault_geometry,
             rules,
             speed,
         })
+    }
+
+    /// Restricts the per-sample derivative to `sampled` (see
+    /// [`SampledBearings`]); the integration itself is unchanged.
+    pub fn with_sampled_bearings(mut self, sampled: SampledBearings) -> Self {
+        self.sampled = sampled;
+        self
+    }
+
+    /// Whose accelerations the per-sample derivative computes.
+    pub fn sampled_bearings(&self) -> SampledBearings {
+        self.sampled
     }
 
     /// The parameters.
@@ -327,6 +360,25 @@ impl OdeSystem<STATE_LEN> for BearingModel {
             },
         }
     }
+
+    #[inline]
+    fn sample_rhs(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
+        if self.sampled == SampledBearings::Both {
+            return self.rhs(t_s, y, dydt);
+        }
+        match self.rollers.isa() {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
+            InstructionSet::Avx512 => unsafe { self.right_sample_avx512(t_s, y, dydt) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
+            InstructionSet::Avx2 => unsafe { self.right_sample_avx2(t_s, y, dydt) },
+            // SAFETY: the baseline runs on every CPU.
+            InstructionSet::Baseline => unsafe {
+                self.right_sample_body(InstructionSet::Baseline, t_s, y, dydt)
+            },
+        }
+    }
 }
 
 impl BearingModel {
@@ -340,6 +392,78 @@ impl BearingModel {
     #[target_feature(enable = "avx2")]
     unsafe fn rhs_avx2(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
         self.rhs_body(InstructionSet::Avx2, t_s, y, dydt)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn right_sample_avx512(
+        &self,
+        t_s: f64,
+        y: &[f64; STATE_LEN],
+        dydt: &mut [f64; STATE_LEN],
+    ) {
+        self.right_sample_body(InstructionSet::Avx512, t_s, y, dydt)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn right_sample_avx2(
+        &self,
+        t_s: f64,
+        y: &[f64; STATE_LEN],
+        dydt: &mut [f64; STATE_LEN],
+    ) {
+        self.right_sample_body(InstructionSet::Avx2, t_s, y, dydt)
+    }
+
+    /// [`SampledBearings::RightOnly`]: the right outer ring's and
+    /// resonator's accelerations, by the same operations as
+    /// [`Self::rhs_body`] (the right bearing is the first of the pair, so
+    /// its packed contacts and their lanes are the same alone).
+    ///
+    /// # Safety
+    /// The CPU must support `path`.
+    #[inline(always)]
+    unsafe fn right_sample_body(
+        &self,
+        path: InstructionSet,
+        t_s: f64,
+        y: &[f64; STATE_LEN],
+        dydt: &mut [f64; STATE_LEN],
+    ) {
+        let shaft = self.speed.state(t_s);
+        let set = self.roller_set_direction(&shaft);
+        let trig = self.shaft_trig(&shaft);
+        let [_, _, xr1, yr1, xr2, yr2, yrb, _, _, _, _, _, _, _, _, _, vxr2, vyr2, vrb, _, _, _, _, _] =
+            *y;
+        let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
+        // SAFETY: the caller's contract.
+        let [(fxr, fyr)] = bearing_forces(
+            path,
+            &self.rollers,
+            &self.law,
+            [&rule_r],
+            set,
+            [(xr1 - xr2, yr1 - yr2)],
+        );
+        let p = &self.params;
+        let inv_m2 = self.inverse_mass_per_kg.outer_ring;
+        let inv_mb = self.inverse_mass_per_kg.resonator;
+        let (k2, c2) = (
+            p.rings.outer_ring_stiffness_n_per_m,
+            p.rings.outer_ring_damping_n_s_per_m,
+        );
+        let (kb, cb) = (
+            p.resonator.resonator_stiffness_n_per_m,
+            p.resonator.resonator_damping_n_s_per_m,
+        );
+        let co = self.cos_outer;
+        let f_out = self.outer_load_n;
+        dydt.fill(f64::NAN);
+        dydt[16] = (-c2 * vxr2 - k2 * xr2 + fxr * co) * inv_m2;
+        dydt[17] =
+            (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) * inv_m2;
+        dydt[18] = (-cb * (vrb - vyr2) - kb * (yrb - yr2)) * inv_mb;
     }
 
     /// Eqs. 1–4 with the contact forces of Eqs. 5–16, the roller loop on

@@ -29,10 +29,11 @@ mod params;
 mod preset;
 mod roller_loop;
 mod state;
+
 mod variant;
 
 pub use contact::{pow_10_9, pow_10_9_cbrt, pow_10_9_powf, HERTZ_EXPONENT};
-pub use eom::BearingModel;
+pub use eom::{BearingModel, SampledBearings};
 pub use equilibrium::{Equilibrium, EQUILIBRIUM_RELATIVE_FORCE_TOL};
 pub use error::ModelError;
 pub use fault::{

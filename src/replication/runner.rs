@@ -11,6 +11,7 @@ use super::schedule::{jobs, Queue, Task};
 use super::speed::{estimate_speed, fault_family};
 use super::ReplicationError;
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
+use crate::model::SampledBearings;
 use crate::signal::{analyze, AnalysisOptions, BandSelection};
 use crate::simulation::{channel_index, NoisePlan, PowerTally, Simulation, SimulationSpec};
 use crate::speed::{BelowZero, SpeedProfile, SpeedSpec};
@@ -130,7 +131,15 @@ pub fn simulate_channel(
     channel: AnalysedChannel,
     bar: &ProgressBar,
 ) -> Result<(Vec<f64>, Simulation), ReplicationError> {
-    let sim = Simulation::new(spec)?;
+    // Only the analysed channel is read (the noise of a channel depends on
+    // that channel's power alone), so the samples skip the other bearing.
+    let sampled = match channel {
+        AnalysedChannel::RightOuterY
+        | AnalysedChannel::RightOuterX
+        | AnalysedChannel::RightResonator => SampledBearings::RightOnly,
+        AnalysedChannel::LeftOuterY => SampledBearings::Both,
+    };
+    let sim = Simulation::new(spec)?.with_sampled_bearings(sampled);
     let ch = channel_index(channel_name(channel)).expect("known channel");
     let mut x = Vec::with_capacity(sim.n_samples());
     let mut tally = PowerTally::default();

@@ -5,7 +5,7 @@ use indicatif::ProgressBar;
 use super::channels::{frame, CHANNEL_COUNT};
 use super::{SimulationError, SimulationSpec};
 use crate::bearing::{resolve_bearing, CharacteristicOrders};
-use crate::model::{BearingModel, FaultSpec, ModelParams, STATE_LEN};
+use crate::model::{BearingModel, FaultSpec, ModelParams, SampledBearings, STATE_LEN};
 use crate::solver::{integrate_sampled, Method, Stats};
 use crate::speed::SpeedProfile;
 
@@ -80,6 +80,15 @@ impl Simulation {
             n_samples,
             orders,
         })
+    }
+
+    /// Computes the per-sample derivative only for `sampled` (see
+    /// [`SampledBearings`]): the channels of the other bearing come out NaN.
+    /// For a run that reads one channel; the integration is unchanged and
+    /// the channels kept are the same bits.
+    pub fn with_sampled_bearings(mut self, sampled: SampledBearings) -> Self {
+        self.model = self.model.with_sampled_bearings(sampled);
+        self
     }
 
     /// The request this simulation was built from.

@@ -22,7 +22,10 @@ pub struct Sample<'a, const N: usize> {
     pub t_s: f64,
     /// State at `t_s`.
     pub y: &'a [f64; N],
-    /// Right-hand side f(`t_s`, `y`), evaluated at this very state.
+    /// Right-hand side f(`t_s`, `y`), evaluated at this very state: the
+    /// step's own derivative where a step ends on the sample, else
+    /// [`OdeSystem::sample_rhs`] (which a system may restrict to the
+    /// components its sink reads).
     pub dydt: &'a [f64; N],
 }
 
@@ -325,7 +328,7 @@ where
                 }
             } else {
                 stepper.interpolate(t_s, &mut y);
-                system.rhs(t_s, &y, &mut dydt);
+                system.sample_rhs(t_s, &y, &mut dydt);
                 tally.evals(1);
                 Sample {
                     index: k,

@@ -9,4 +9,14 @@ pub trait OdeSystem<const N: usize> {
     /// This is the integrators' inner loop: implementations must not allocate
     /// and should do no per-call setup.
     fn rhs(&self, t_s: f64, y: &[f64; N], dydt: &mut [f64; N]);
+
+    /// Writes dy/dt at an output sample, where the sink reads only some
+    /// components (a system may leave the others unwritten or NaN; see its
+    /// documentation). The integrators step with [`Self::rhs`] and call this
+    /// only for the derivative they hand to the sample sink. Defaults to the
+    /// full right-hand side.
+    #[inline]
+    fn sample_rhs(&self, t_s: f64, y: &[f64; N], dydt: &mut [f64; N]) {
+        self.rhs(t_s, y, dydt)
+    }
 }

@@ -1,0 +1,142 @@
+//! The per-sample derivative restricted to the right bearing
+//! ([`SampledBearings::RightOnly`]) gives the same bits as the full
+//! right-hand side for the channels it keeps, and NaN for the rest, and a
+//! whole simulation's right-bearing channels do not change with it.
+
+use axlebox::model::{
+    BearingModel, Dof, Fault, FaultKind, ModelParams, SampledBearings, Side, Variant, STATE_LEN,
+    VELOCITY_OFFSET,
+};
+use axlebox::simulation::{channel_index, Simulation, SimulationSpec};
+use axlebox::solver::{Method, OdeSystem};
+use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile, SpeedSpec};
+use indicatif::ProgressBar;
+
+/// The acceleration components the right-only sample keeps: the right
+/// outer ring's x and y and the right resonator's y.
+fn kept() -> [usize; 3] {
+    let d = Side::Right.dofs();
+    [d.outer_x, d.outer_y, d.resonator_y].map(|dof: Dof| dof.velocity())
+}
+
+/// A state near the equilibrium, moved by a deterministic pattern large
+/// enough to change which rollers touch.
+fn perturbed(m: &BearingModel, t_s: f64, k: usize) -> [f64; STATE_LEN] {
+    let mut y = m.equilibrium(t_s).expect("equilibrium");
+    for (i, v) in y.iter_mut().enumerate() {
+        let scale = if i < VELOCITY_OFFSET { 2e-7 } else { 1e-3 };
+        *v += scale * ((k * 31 + i * 7) as f64).sin();
+    }
+    y
+}
+
+#[test]
+fn right_only_samples_keep_the_full_bits() {
+    for variant in Variant::BOTH {
+        for (kind, bearing) in [
+            (FaultKind::Outer, Side::Right),
+            (FaultKind::Inner, Side::Right),
+            (FaultKind::Roller, Side::Right),
+            (FaultKind::Outer, Side::Left),
+            (FaultKind::None, Side::Right),
+        ] {
+            let mut fault = if kind == FaultKind::None {
+                Fault::healthy()
+            } else {
+                Fault::new(kind, 1e-3)
+            };
+            fault.bearing = bearing;
+            let full = BearingModel::new(
+                ModelParams::crh_axlebox(),
+                fault,
+                variant,
+                SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
+            )
+            .expect("model");
+            let right = full
+                .clone()
+                .with_sampled_bearings(SampledBearings::RightOnly);
+            for k in 0..200 {
+                let t_s = 0.3 + 0.0357 * k as f64;
+                let y = perturbed(&full, t_s, k);
+                let (mut a, mut b) = ([0.0; STATE_LEN], [0.0; STATE_LEN]);
+                full.rhs(t_s, &y, &mut a);
+                right.sample_rhs(t_s, &y, &mut b);
+                for i in 0..STATE_LEN {
+                    if kept().contains(&i) {
+                        assert_eq!(
+                            a[i].to_bits(),
+                            b[i].to_bits(),
+                            "{variant:?} {kind:?} t {t_s} i {i}"
+                        );
+                    } else {
+                        assert!(b[i].is_nan(), "component {i} should be NaN");
+                    }
+                }
+                // The stepping derivative is the full one either way.
+                right.rhs(t_s, &y, &mut b);
+                assert_eq!(a, b);
+            }
+        }
+    }
+}
+
+#[test]
+fn a_simulation_restricted_to_the_right_bearing_keeps_its_channels() {
+    let spec = SimulationSpec {
+        bearing: "crh-axlebox".into(),
+        variant: Variant::Paper,
+        fault: FaultKind::Outer,
+        fault_size_mm: 1.0,
+        fault_bearing: Side::Right,
+        fault_angle_deg: None,
+        speed: SpeedSpec::Eq25,
+        duration_s: 0.6,
+        fs_hz: 51_200.0,
+        integrator: Method::dormand_prince(1e-4, 1e-12),
+        noise: None,
+        seed: 0,
+    };
+    let record = |sampled: SampledBearings| {
+        let sim = Simulation::new(&spec)
+            .expect("spec")
+            .with_sampled_bearings(sampled);
+        let mut frames = Vec::new();
+        let stats = sim
+            .run(&ProgressBar::hidden(), |_, f| {
+                frames.push(*f);
+                Ok(())
+            })
+            .expect("runs");
+        (frames, stats)
+    };
+    let (all, stats_all) = record(SampledBearings::Both);
+    let (right, stats_right) = record(SampledBearings::RightOnly);
+    assert_eq!(
+        stats_all, stats_right,
+        "the integration itself is unchanged"
+    );
+    for name in [
+        "right_outer_x_m_s2",
+        "right_outer_y_m_s2",
+        "right_resonator_y_m_s2",
+        "shaft_speed_rpm",
+    ] {
+        let c = channel_index(name).expect("channel");
+        assert!(
+            all.iter()
+                .zip(&right)
+                .all(|(a, b)| a[c].to_bits() == b[c].to_bits()),
+            "{name}"
+        );
+    }
+    let left = channel_index("left_outer_y_m_s2").expect("channel");
+    // Sample 0 and samples on step ends carry the step's full derivative;
+    // the others, most of them, are NaN.
+    let nan = right.iter().filter(|f| f[left].is_nan()).count();
+    assert!(
+        nan > right.len() / 2,
+        "{nan} of {} left samples NaN",
+        right.len()
+    );
+}
