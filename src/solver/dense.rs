@@ -54,6 +54,7 @@ pub struct Dopri5Dense<const N: usize> {
 impl<const N: usize> Dopri5Dense<N> {
     /// Coefficients for the step of length `h` from `y_a` to `y_b` with
     /// stages `k` (k[0] = k₁ … k[6] = k₇).
+    #[inline(always)]
     pub fn new(y_a: &[f64; N], y_b: &[f64; N], k: &[[f64; N]; 7], h: f64) -> Self {
         let mut r = [[0.0; N]; 5];
         for i in 0..N {
@@ -75,7 +76,7 @@ impl<const N: usize> Dopri5Dense<N> {
     }
 
     /// State at fraction `theta` ∈ [0, 1] of the step.
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, theta: f64, out: &mut [f64; N]) {
         let one_minus = 1.0 - theta;
         let r = &self.r;

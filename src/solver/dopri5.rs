@@ -78,7 +78,7 @@ const ROUNDOFF_STEPS: f64 = 16.0;
 /// stages (`k[6]` = f(t_b, y_new), the next step's k₁), `y_new` the 5th-order
 /// solution and `y_err` the difference to the embedded 4th-order one.
 /// Six right-hand-side evaluations.
-#[inline]
+#[inline(always)]
 fn stages<S: OdeSystem<N>, const N: usize>(
     system: &S,
     t_a: f64,
@@ -164,7 +164,7 @@ pub fn dopri5_step<S: OdeSystem<N>, const N: usize>(
 }
 
 /// RMS of `e` scaled by atol + rtol·max(|y_a|, |y_b|) (HNW I, Eq. 4.11).
-#[inline]
+#[inline(always)]
 fn error_norm<const N: usize>(
     e: &[f64; N],
     y_a: &[f64; N],
@@ -277,6 +277,7 @@ impl<const N: usize> Dopri5Stepper<N> {
 }
 
 impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
+    #[inline(always)]
     fn advance<S: OdeSystem<N>, E>(
         &mut self,
         system: &S,
@@ -370,7 +371,7 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
         (&self.y_b, &self.k[6])
     }
 
-    #[inline]
+    #[inline(always)]
     fn interpolate(&mut self, t_s: f64, out: &mut [f64; N]) {
         let h = self.t_b - self.t_a;
         if !self.dense_ready {

@@ -117,7 +117,7 @@ fn split<const N: usize>(buf: &mut [[f64; N]; 2], end: usize) -> (&[f64; N], &mu
 }
 
 impl<const N: usize> Stepper<N> for Rk4Stepper<N> {
-    #[inline]
+    #[inline(always)]
     fn advance<S: OdeSystem<N>, E>(
         &mut self,
         system: &S,

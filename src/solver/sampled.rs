@@ -260,6 +260,55 @@ where
     S: OdeSystem<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU reports AVX-512F.
+        return unsafe { integrate_avx512(system, method, y0, t0_s, fs_hz, n_samples, on_sample) };
+    }
+    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+}
+
+/// [`integrate_sampled`] compiled for AVX-512F: the stage sums, error norm
+/// and interpolant over the 24 states then run as 512-bit vectors (the
+/// baseline gives two-lane SSE2). Element-wise operations and the same
+/// in-order sums, so the same bits as the baseline.
+///
+/// # Safety
+/// The CPU must support AVX-512F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn integrate_avx512<S, const N: usize, F, E>(
+    system: &S,
+    method: &Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
+    on_sample: F,
+) -> Result<Stats, SolverError<E>>
+where
+    S: OdeSystem<N>,
+    F: FnMut(Sample<'_, N>) -> Result<(), E>,
+{
+    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+}
+
+/// The body of [`integrate_sampled`], inlined (with the steppers and the
+/// sample loop) into each compiled copy.
+#[inline(always)]
+fn integrate<S, const N: usize, F, E>(
+    system: &S,
+    method: &Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
+    on_sample: F,
+) -> Result<Stats, SolverError<E>>
+where
+    S: OdeSystem<N>,
+    F: FnMut(Sample<'_, N>) -> Result<(), E>,
+{
     let grid = Grid::new(t0_s, fs_hz, n_samples)?;
     let bound = check_runaway(method.runaway_bound())?;
     let mut tally = Tally::new();
@@ -293,6 +342,7 @@ where
 }
 
 /// The sample loop shared by every method (monomorphised per method).
+#[inline(always)]
 fn drive<S, const N: usize, T, F, E>(
     system: &S,
     mut stepper: T,
@@ -345,5 +395,53 @@ where
             return Ok(());
         }
         stepper.advance(system, grid, tally)?;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator driven by a sine with a kink: enough of every
+    /// operation (stages, error norm, rejections, interpolation) to tell two
+    /// compiled copies apart if they rounded differently.
+    struct Driven;
+
+    impl OdeSystem<2> for Driven {
+        fn rhs(&self, t_s: f64, y: &[f64; 2], dydt: &mut [f64; 2]) {
+            let force = (40.0 * t_s).sin().max(0.0);
+            dydt[0] = y[1];
+            dydt[1] = -1e4 * y[0] - 3.0 * y[1] + force;
+        }
+    }
+
+    #[test]
+    fn the_avx512_copy_gives_the_baseline_bits() {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if !std::arch::is_x86_feature_detected!("avx512f") {
+                println!("skipped: this CPU has no AVX-512F");
+                return;
+            }
+            for method in [Method::rk4(1e-3), Method::dormand_prince(1e-6, 1e-12)] {
+                let record = |avx512: bool| {
+                    let mut out = Vec::new();
+                    let sink = |s: Sample<'_, 2>| -> Result<(), ()> {
+                        out.push((s.y[0].to_bits(), s.dydt[1].to_bits()));
+                        Ok(())
+                    };
+                    let y0 = [1e-3, 0.0];
+                    let stats = if avx512 {
+                        // SAFETY: checked above.
+                        unsafe { integrate_avx512(&Driven, &method, y0, 0.0, 3000.0, 3000, sink) }
+                    } else {
+                        integrate(&Driven, &method, y0, 0.0, 3000.0, 3000, sink)
+                    }
+                    .expect("integrates");
+                    (out, stats)
+                };
+                assert_eq!(record(false), record(true), "{method:?}");
+            }
+        }
     }
 }
