@@ -122,32 +122,44 @@ fn prototype_lowpass(taps: usize, cut: f64) -> Vec<f64> {
     h
 }
 
+/// Outputs of a split computed side by side. Each keeps its own in-order
+/// sum over the taps, so it has the same bits as computed alone; the
+/// independent chains hide the latency of the adds, which bound the
+/// one-output-at-a-time loop (a fifth of a 512 kHz case's analysis).
+const BLOCK: usize = 4;
+
 /// Filters by `h` and keeps every second output (valid part only); the
 /// upper child is shifted down by a quarter of the input rate. `h` is
-/// stored time-reversed, so each output is a forward dot product the
-/// compiler can vectorise.
+/// stored time-reversed, so each output is a forward dot product.
 fn split(input: &[Complex<f64>], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
-    out.clear();
-    let l = h_rev.len();
-    if input.len() < l {
-        return;
-    }
-    let outputs = (input.len() - l) / 2 + 1;
-    out.reserve(outputs);
-    for m in 0..outputs {
-        let window = &input[2 * m..2 * m + l];
-        let (mut re, mut im) = (0.0, 0.0);
-        for (hk, xk) in h_rev.iter().zip(window) {
-            re += hk.re * xk.re - hk.im * xk.im;
-            im += hk.re * xk.im + hk.im * xk.re;
-        }
-        let sign = if shift && m % 2 == 1 { -1.0 } else { 1.0 };
-        out.push(Complex::new(sign * re, sign * im));
-    }
+    split_with(
+        input,
+        h_rev,
+        shift,
+        out,
+        |hk: &Complex<f64>, xk: &Complex<f64>| {
+            (hk.re * xk.re - hk.im * xk.im, hk.re * xk.im + hk.im * xk.re)
+        },
+    );
 }
 
 /// The first split of the real input: real samples times complex taps.
 fn split_real(input: &[f64], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
+    split_with(input, h_rev, shift, out, |hk: &Complex<f64>, &xk: &f64| {
+        (hk.re * xk, hk.im * xk)
+    });
+}
+
+/// The split loop for either input type: `term` is one tap's contribution
+/// (re, im) to an output.
+#[inline(always)]
+fn split_with<T>(
+    input: &[T],
+    h_rev: &[Complex<f64>],
+    shift: bool,
+    out: &mut Vec<Complex<f64>>,
+    term: impl Fn(&Complex<f64>, &T) -> (f64, f64),
+) {
     out.clear();
     let l = h_rev.len();
     if input.len() < l {
@@ -155,15 +167,35 @@ fn split_real(input: &[f64], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<
     }
     let outputs = (input.len() - l) / 2 + 1;
     out.reserve(outputs);
-    for m in 0..outputs {
+    let sign = |m: usize| if shift && m % 2 == 1 { -1.0 } else { 1.0 };
+    let mut m = 0;
+    while m + BLOCK <= outputs {
+        // The BLOCK windows, overlapping, start 2 samples apart.
+        let span = &input[2 * m..2 * m + l + 2 * (BLOCK - 1)];
+        let (mut re, mut im) = ([0.0; BLOCK], [0.0; BLOCK]);
+        for (k, hk) in h_rev.iter().enumerate() {
+            for j in 0..BLOCK {
+                let (r, i) = term(hk, &span[2 * j + k]);
+                re[j] += r;
+                im[j] += i;
+            }
+        }
+        for j in 0..BLOCK {
+            let s = sign(m + j);
+            out.push(Complex::new(s * re[j], s * im[j]));
+        }
+        m += BLOCK;
+    }
+    for m in m..outputs {
         let window = &input[2 * m..2 * m + l];
         let (mut re, mut im) = (0.0, 0.0);
-        for (hk, &xk) in h_rev.iter().zip(window) {
-            re += hk.re * xk;
-            im += hk.im * xk;
+        for (hk, xk) in h_rev.iter().zip(window) {
+            let (r, i) = term(hk, xk);
+            re += r;
+            im += i;
         }
-        let sign = if shift && m % 2 == 1 { -1.0 } else { 1.0 };
-        out.push(Complex::new(sign * re, sign * im));
+        let s = sign(m);
+        out.push(Complex::new(s * re, s * im));
     }
 }
 
@@ -254,6 +286,58 @@ pub fn fast_kurtogram(x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogr
 mod tests {
     use super::*;
     use rand_chacha::rand_core::{RngCore, SeedableRng};
+
+    /// One output at a time, the obvious loop: the oracle of the blocked
+    /// split.
+    fn split_one_at_a_time(
+        input: &[Complex<f64>],
+        h_rev: &[Complex<f64>],
+        shift: bool,
+    ) -> Vec<Complex<f64>> {
+        let l = h_rev.len();
+        if input.len() < l {
+            return Vec::new();
+        }
+        (0..(input.len() - l) / 2 + 1)
+            .map(|m| {
+                let (mut re, mut im) = (0.0, 0.0);
+                for (hk, xk) in h_rev.iter().zip(&input[2 * m..2 * m + l]) {
+                    re += hk.re * xk.re - hk.im * xk.im;
+                    im += hk.re * xk.im + hk.im * xk.re;
+                }
+                let s = if shift && m % 2 == 1 { -1.0 } else { 1.0 };
+                Complex::new(s * re, s * im)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn blocked_split_has_the_bits_of_one_output_at_a_time() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let bank = Bank::new();
+        // Lengths around whole blocks and below one filter.
+        for n in [0, 5, 16, 17, 18, 23, 24, 25, 31, 1000, 1001, 1003] {
+            let x: Vec<Complex<f64>> = (0..n)
+                .map(|_| Complex::new(gaussian(&mut rng), gaussian(&mut rng)))
+                .collect();
+            let real: Vec<f64> = x.iter().map(|c| c.re).collect();
+            for (h, shift) in [(&bank.lo, false), (&bank.hi, true)] {
+                let mut out = Vec::new();
+                split(&x, h, shift, &mut out);
+                assert_eq!(out, split_one_at_a_time(&x, h, shift), "n = {n}");
+                split_real(&real, h, shift, &mut out);
+                let as_complex: Vec<Complex<f64>> =
+                    real.iter().map(|&v| Complex::new(v, 0.0)).collect();
+                let expected: Vec<Complex<f64>> = split_one_at_a_time(&as_complex, h, shift);
+                for (a, b) in out.iter().zip(&expected) {
+                    // x·im = 0 adds exact zeros in the complex form, except
+                    // that −0 + 0 is +0: compare values, not bits, here.
+                    assert!(a.re == b.re && a.im == b.im, "n = {n}: {a} vs {b}");
+                }
+                assert_eq!(out.len(), expected.len());
+            }
+        }
+    }
 
     fn gaussian(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
         // Box–Muller from two uniforms in (0, 1].
