@@ -132,22 +132,59 @@ const BLOCK: usize = 4;
 /// upper child is shifted down by a quarter of the input rate. `h` is
 /// stored time-reversed, so each output is a forward dot product.
 fn split(input: &[Complex<f64>], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
-    split_with(
-        input,
-        h_rev,
-        shift,
-        out,
-        |hk: &Complex<f64>, xk: &Complex<f64>| {
-            (hk.re * xk.re - hk.im * xk.im, hk.re * xk.im + hk.im * xk.re)
-        },
-    );
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU reports AVX2.
+        return unsafe { split_avx2(input, h_rev, shift, out) };
+    }
+    split_with(input, h_rev, shift, out, complex_term);
 }
 
 /// The first split of the real input: real samples times complex taps.
 fn split_real(input: &[f64], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
-    split_with(input, h_rev, shift, out, |hk: &Complex<f64>, &xk: &f64| {
-        (hk.re * xk, hk.im * xk)
-    });
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU reports AVX2.
+        return unsafe { split_real_avx2(input, h_rev, shift, out) };
+    }
+    split_with(input, h_rev, shift, out, real_term);
+}
+
+/// [`split`] compiled for AVX2: the same operations on wider vectors
+/// (element-wise, no fused multiply-add), so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn split_avx2(
+    input: &[Complex<f64>],
+    h_rev: &[Complex<f64>],
+    shift: bool,
+    out: &mut Vec<Complex<f64>>,
+) {
+    split_with(input, h_rev, shift, out, complex_term);
+}
+
+/// [`split_real`] compiled for AVX2, as [`split_avx2`].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn split_real_avx2(
+    input: &[f64],
+    h_rev: &[Complex<f64>],
+    shift: bool,
+    out: &mut Vec<Complex<f64>>,
+) {
+    split_with(input, h_rev, shift, out, real_term);
+}
+
+/// One tap's contribution (re, im) to a split output, complex input.
+#[inline(always)]
+fn complex_term(hk: &Complex<f64>, xk: &Complex<f64>) -> (f64, f64) {
+    (hk.re * xk.re - hk.im * xk.im, hk.re * xk.im + hk.im * xk.re)
+}
+
+/// One tap's contribution to a split output, real input.
+#[inline(always)]
+fn real_term(hk: &Complex<f64>, &xk: &f64) -> (f64, f64) {
+    (hk.re * xk, hk.im * xk)
 }
 
 /// The split loop for either input type: `term` is one tap's contribution
@@ -158,7 +195,7 @@ fn split_with<T>(
     h_rev: &[Complex<f64>],
     shift: bool,
     out: &mut Vec<Complex<f64>>,
-    term: impl Fn(&Complex<f64>, &T) -> (f64, f64),
+    term: fn(&Complex<f64>, &T) -> (f64, f64),
 ) {
     out.clear();
     let l = h_rev.len();
