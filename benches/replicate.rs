@@ -13,9 +13,10 @@ use criterion::{criterion_group, criterion_main, Criterion, SamplingMode};
 
 /// Criterion's smallest sample count.
 const SAMPLES: usize = 10;
-/// Room for the ten runs (at up to ~60 s each) without criterion asking
-/// for more time.
-const MEASUREMENT: Duration = Duration::from_secs(900);
+/// Below one run's length, so flat sampling takes exactly one run per
+/// sample (criterion then notes that ten runs exceed it; that is the
+/// point). A target above the runs' length would make it double them.
+const MEASUREMENT: Duration = Duration::from_secs(10);
 
 fn bench(c: &mut Criterion) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases");
