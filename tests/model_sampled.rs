@@ -19,12 +19,22 @@ fn kept() -> [usize; 3] {
     [d.outer_x, d.outer_y, d.resonator_y].map(|dof: Dof| dof.velocity())
 }
 
+/// Perturbation of the displacements, m: five times the paper variant's
+/// ~4e-8 m contact deflection, so which rollers touch changes.
+const DISPLACEMENT_STEP_M: f64 = 2e-7;
+/// Perturbation of the velocities, m/s: that displacement at ~1 kHz.
+const VELOCITY_STEP_M_PER_S: f64 = 1e-3;
+
 /// A state near the equilibrium, moved by a deterministic pattern large
 /// enough to change which rollers touch.
 fn perturbed(m: &BearingModel, t_s: f64, k: usize) -> [f64; STATE_LEN] {
     let mut y = m.equilibrium(t_s).expect("equilibrium");
     for (i, v) in y.iter_mut().enumerate() {
-        let scale = if i < VELOCITY_OFFSET { 2e-7 } else { 1e-3 };
+        let scale = if i < VELOCITY_OFFSET {
+            DISPLACEMENT_STEP_M
+        } else {
+            VELOCITY_STEP_M_PER_S
+        };
         *v += scale * ((k * 31 + i * 7) as f64).sin();
     }
     y

@@ -341,85 +341,152 @@ fn roller_depth(sin_phase: f64, g: &FaultGeometry) -> DepthRule {
 impl OdeSystem<STATE_LEN> for BearingModel {
     #[inline]
     fn rhs(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        // The whole right-hand side is compiled once per code path of the
-        // roller loop, so that the loop inlines into it: called across a
-        // target-feature boundary it received its inputs through memory
-        // written a scalar at a time and read a vector at a time, a
-        // store-forwarding stall on every call. No path fuses a multiply
-        // and an add (Rust never contracts), so all give the same bits.
-        match self.rollers.isa() {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
-            InstructionSet::Avx512 => unsafe { self.rhs_avx512(t_s, y, dydt) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
-            InstructionSet::Avx2 => unsafe { self.rhs_avx2(t_s, y, dydt) },
-            // SAFETY: the baseline runs on every CPU.
-            InstructionSet::Baseline => unsafe {
-                self.rhs_body(InstructionSet::Baseline, t_s, y, dydt)
-            },
-        }
+        self.on_fastest_path(Part::Full, t_s, y, dydt)
     }
 
     #[inline]
     fn sample_rhs(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        if self.sampled == SampledBearings::Both {
-            return self.rhs(t_s, y, dydt);
-        }
-        match self.rollers.isa() {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
-            InstructionSet::Avx512 => unsafe { self.right_sample_avx512(t_s, y, dydt) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
-            InstructionSet::Avx2 => unsafe { self.right_sample_avx2(t_s, y, dydt) },
-            // SAFETY: the baseline runs on every CPU.
-            InstructionSet::Baseline => unsafe {
-                self.right_sample_body(InstructionSet::Baseline, t_s, y, dydt)
-            },
-        }
+        let part = match self.sampled {
+            SampledBearings::Both => Part::Full,
+            SampledBearings::RightOnly => Part::RightSample,
+        };
+        self.on_fastest_path(part, t_s, y, dydt)
     }
 }
 
+/// Which derivative a call computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Part {
+    /// All 24 components (Eqs. 1–4).
+    Full,
+    /// [`SampledBearings::RightOnly`]'s three.
+    RightSample,
+}
+
+/// The outer ring's and resonator's states of one bearing, m and m/s.
+#[derive(Debug, Clone, Copy)]
+struct OuterRing {
+    x_m: f64,
+    y_m: f64,
+    vx_m_per_s: f64,
+    vy_m_per_s: f64,
+    resonator_y_m: f64,
+    resonator_vy_m_per_s: f64,
+}
+
 impl BearingModel {
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    unsafe fn rhs_avx512(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        self.rhs_body(InstructionSet::Avx512, t_s, y, dydt)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn rhs_avx2(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        self.rhs_body(InstructionSet::Avx2, t_s, y, dydt)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    unsafe fn right_sample_avx512(
+    /// The derivative `part` on this CPU's code path.
+    ///
+    /// The whole derivative is compiled once per code path of the roller
+    /// loop, so that the loop inlines into it: called across a
+    /// target-feature boundary it received its inputs through memory
+    /// written a scalar at a time and read a vector at a time, a
+    /// store-forwarding stall on every call. No path fuses a multiply and
+    /// an add (Rust never contracts), so all give the same bits.
+    #[inline(always)]
+    fn on_fastest_path(
         &self,
+        part: Part,
         t_s: f64,
         y: &[f64; STATE_LEN],
         dydt: &mut [f64; STATE_LEN],
     ) {
-        self.right_sample_body(InstructionSet::Avx512, t_s, y, dydt)
+        match self.rollers.isa() {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
+            InstructionSet::Avx512 => unsafe { self.on_avx512(part, t_s, y, dydt) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
+            InstructionSet::Avx2 => unsafe { self.on_avx2(part, t_s, y, dydt) },
+            // SAFETY: the baseline runs on every CPU.
+            InstructionSet::Baseline => unsafe {
+                self.derivative(InstructionSet::Baseline, part, t_s, y, dydt)
+            },
+        }
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn right_sample_avx2(
+    #[target_feature(enable = "avx512f")]
+    unsafe fn on_avx512(
         &self,
+        part: Part,
         t_s: f64,
         y: &[f64; STATE_LEN],
         dydt: &mut [f64; STATE_LEN],
     ) {
-        self.right_sample_body(InstructionSet::Avx2, t_s, y, dydt)
+        self.derivative(InstructionSet::Avx512, part, t_s, y, dydt)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn on_avx2(
+        &self,
+        part: Part,
+        t_s: f64,
+        y: &[f64; STATE_LEN],
+        dydt: &mut [f64; STATE_LEN],
+    ) {
+        self.derivative(InstructionSet::Avx2, part, t_s, y, dydt)
+    }
+
+    /// # Safety
+    /// The CPU must support `path`.
+    #[inline(always)]
+    unsafe fn derivative(
+        &self,
+        path: InstructionSet,
+        part: Part,
+        t_s: f64,
+        y: &[f64; STATE_LEN],
+        dydt: &mut [f64; STATE_LEN],
+    ) {
+        match part {
+            Part::Full => self.rhs_body(path, t_s, y, dydt),
+            Part::RightSample => self.right_sample_body(path, t_s, y, dydt),
+        }
+    }
+
+    /// Accelerations of one bearing's outer ring (x, y) and resonator (y)
+    /// under the contact force `force_n` (Eq. 2's or Eq. 3's outer-ring
+    /// lines and Eq. 4), m/s²: the one copy of these equations both
+    /// derivatives use.
+    #[inline(always)]
+    fn outer_accelerations(&self, ring: OuterRing, force_n: (f64, f64)) -> [f64; 3] {
+        let p = &self.params;
+        let (k2, c2) = (
+            p.rings.outer_ring_stiffness_n_per_m,
+            p.rings.outer_ring_damping_n_s_per_m,
+        );
+        let (kb, cb) = (
+            p.resonator.resonator_stiffness_n_per_m,
+            p.resonator.resonator_damping_n_s_per_m,
+        );
+        let (inv_m2, inv_mb) = (
+            self.inverse_mass_per_kg.outer_ring,
+            self.inverse_mass_per_kg.resonator,
+        );
+        let (co, f_out) = (self.cos_outer, self.outer_load_n);
+        let OuterRing {
+            x_m: x2,
+            y_m: y2,
+            vx_m_per_s: vx2,
+            vy_m_per_s: vy2,
+            resonator_y_m: yb,
+            resonator_vy_m_per_s: vb,
+        } = ring;
+        let (fx, fy) = force_n;
+        [
+            (-c2 * vx2 - k2 * x2 + fx * co) * inv_m2,
+            (-(c2 + cb) * vy2 - (k2 + kb) * y2 + kb * yb + cb * vb + fy * co + f_out) * inv_m2,
+            (-cb * (vb - vy2) - kb * (yb - y2)) * inv_mb,
+        ]
     }
 
     /// [`SampledBearings::RightOnly`]: the right outer ring's and
-    /// resonator's accelerations, by the same operations as
-    /// [`Self::rhs_body`] (the right bearing is the first of the pair, so
-    /// its packed contacts and their lanes are the same alone).
+    /// resonator's accelerations, the same bits as [`Self::rhs_body`]'s: the
+    /// same [`Self::outer_accelerations`], and the right bearing is the first
+    /// of the pair, so its packed contacts and their lanes are the same
+    /// alone.
     ///
     /// # Safety
     /// The CPU must support `path`.
@@ -446,24 +513,16 @@ impl BearingModel {
             set,
             [(xr1 - xr2, yr1 - yr2)],
         );
-        let p = &self.params;
-        let inv_m2 = self.inverse_mass_per_kg.outer_ring;
-        let inv_mb = self.inverse_mass_per_kg.resonator;
-        let (k2, c2) = (
-            p.rings.outer_ring_stiffness_n_per_m,
-            p.rings.outer_ring_damping_n_s_per_m,
-        );
-        let (kb, cb) = (
-            p.resonator.resonator_stiffness_n_per_m,
-            p.resonator.resonator_damping_n_s_per_m,
-        );
-        let co = self.cos_outer;
-        let f_out = self.outer_load_n;
+        let ring = OuterRing {
+            x_m: xr2,
+            y_m: yr2,
+            vx_m_per_s: vxr2,
+            vy_m_per_s: vyr2,
+            resonator_y_m: yrb,
+            resonator_vy_m_per_s: vrb,
+        };
         dydt.fill(f64::NAN);
-        dydt[16] = (-c2 * vxr2 - k2 * xr2 + fxr * co) * inv_m2;
-        dydt[17] =
-            (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) * inv_m2;
-        dydt[18] = (-cb * (vrb - vyr2) - kb * (yrb - yr2)) * inv_mb;
+        dydt[16..19].copy_from_slice(&self.outer_accelerations(ring, (fxr, fyr)));
     }
 
     /// Eqs. 1–4 with the contact forces of Eqs. 5–16, the roller loop on
@@ -499,12 +558,10 @@ impl BearingModel {
         );
 
         let p = &self.params;
-        let InverseMasses {
-            shaft: inv_mc,
-            inner_ring: inv_m1,
-            outer_ring: inv_m2,
-            resonator: inv_mb,
-        } = self.inverse_mass_per_kg;
+        let (inv_mc, inv_m1) = (
+            self.inverse_mass_per_kg.shaft,
+            self.inverse_mass_per_kg.inner_ring,
+        );
         let (k, c) = (
             p.shaft.shaft_stiffness_n_per_m,
             p.shaft.shaft_damping_n_s_per_m,
@@ -513,17 +570,9 @@ impl BearingModel {
             p.rings.inner_ring_stiffness_n_per_m,
             p.rings.inner_ring_damping_n_s_per_m,
         );
-        let (k2, c2) = (
-            p.rings.outer_ring_stiffness_n_per_m,
-            p.rings.outer_ring_damping_n_s_per_m,
-        );
-        let (kb, cb) = (
-            p.resonator.resonator_stiffness_n_per_m,
-            p.resonator.resonator_damping_n_s_per_m,
-        );
         let kr = self.ring_coupling_n_per_m;
-        let (ci, co) = (self.cos_inner, self.cos_outer);
-        let (f_in, f_out) = (self.inner_load_n, self.outer_load_n);
+        let ci = self.cos_inner;
+        let f_in = self.inner_load_n;
 
         dydt[..12].copy_from_slice(&y[12..]);
         // Eq. 1: shaft centre.
@@ -533,18 +582,29 @@ impl BearingModel {
         // Eq. 2: right bearing, inner ring then outer ring.
         dydt[14] = (-c1 * vxr1 - k1 * xr1 + kr * (xc - xr1) - fxr * ci) * inv_m1;
         dydt[15] = (-c1 * vyr1 - k1 * yr1 + kr * (yc - yr1) - fyr * ci - f_in) * inv_m1;
-        dydt[16] = (-c2 * vxr2 - k2 * xr2 + fxr * co) * inv_m2;
-        dydt[17] =
-            (-(c2 + cb) * vyr2 - (k2 + kb) * yr2 + kb * yrb + cb * vrb + fyr * co + f_out) * inv_m2;
-        // Eq. 4, first line: right resonator.
-        dydt[18] = (-cb * (vrb - vyr2) - kb * (yrb - yr2)) * inv_mb;
+        // Eq. 2's outer ring and Eq. 4, first line: right resonator.
+        let right = OuterRing {
+            x_m: xr2,
+            y_m: yr2,
+            vx_m_per_s: vxr2,
+            vy_m_per_s: vyr2,
+            resonator_y_m: yrb,
+            resonator_vy_m_per_s: vrb,
+        };
+        dydt[16..19].copy_from_slice(&self.outer_accelerations(right, (fxr, fyr)));
         // Eq. 3: left bearing.
         dydt[19] = (-c1 * vxl1 - k1 * xl1 + kr * (xc - xl1) - fxl * ci) * inv_m1;
         dydt[20] = (-c1 * vyl1 - k1 * yl1 + kr * (yc - yl1) - fyl * ci - f_in) * inv_m1;
-        dydt[21] = (-c2 * vxl2 - k2 * xl2 + fxl * co) * inv_m2;
-        dydt[22] =
-            (-(c2 + cb) * vyl2 - (k2 + kb) * yl2 + kb * ylb + cb * vlb + fyl * co + f_out) * inv_m2;
-        // Eq. 4, second line, with its typo ẏ_rb → ẏ_lb corrected.
-        dydt[23] = (-cb * (vlb - vyl2) - kb * (ylb - yl2)) * inv_mb;
+        // Eq. 3's outer ring and Eq. 4, second line (its typo ẏ_rb → ẏ_lb
+        // corrected: the left resonator moves against the left ring).
+        let left = OuterRing {
+            x_m: xl2,
+            y_m: yl2,
+            vx_m_per_s: vxl2,
+            vy_m_per_s: vyl2,
+            resonator_y_m: ylb,
+            resonator_vy_m_per_s: vlb,
+        };
+        dydt[21..24].copy_from_slice(&self.outer_accelerations(left, (fxl, fyl)));
     }
 }

@@ -58,6 +58,8 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
             let os = _mm512_loadu_pd(set.offset_sin.as_ptr().add(i));
             let gap = _mm512_loadu_pd(set.gap_m.as_ptr().add(i));
             let first = _mm512_loadu_pd(set.first.as_ptr().add(i));
+            // Roller 1, the only one a roller defect drops, is in chunk 0.
+            let holds_roller_one = i == 0;
             i += LANES;
             let c = _mm512_sub_pd(_mm512_mul_pd(cos_set, oc), _mm512_mul_pd(sin_set, os));
             let s = _mm512_add_pd(_mm512_mul_pd(sin_set, oc), _mm512_mul_pd(cos_set, os));
@@ -66,7 +68,7 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
             // The roller-1 and race terms subtract an exact zero where they
             // do not apply (other chunks, no such fault), so skipping them
             // there leaves the bits of the portable path.
-            if i == LANES && roller_defect {
+            if holds_roller_one && roller_defect {
                 delta = _mm512_sub_pd(delta, _mm512_mul_pd(first, first_depth));
             }
             if race_fault {
