@@ -402,9 +402,11 @@ where
 mod tests {
     use super::*;
 
-    /// A damped oscillator driven by a sine with a kink: enough of every
-    /// operation (stages, error norm, rejections, interpolation) to tell two
-    /// compiled copies apart if they rounded differently.
+    /// A damped oscillator (ω₀ = 100 rad/s, 2ζω₀ = 3 /s) driven by a
+    /// half-wave-rectified 40 rad/s sine, whose kinks make the adaptive
+    /// solver reject steps: enough of every operation (stages, error norm,
+    /// rejections, interpolation) to tell two compiled copies apart if they
+    /// rounded differently. Sampled at 3 kHz for 1 s, from 1 mm at rest.
     struct Driven;
 
     impl OdeSystem<2> for Driven {
