@@ -12,8 +12,10 @@
 //!   (1986) 135–150 (dense output, see [`super::dense`]).
 
 use super::dense::Dopri5Dense;
+use super::initial_step::initial_step;
 use super::method::DopriParams;
 use super::sampled::{check_state, Grid, Stepper, Tally};
+use super::switch::{locate, Switch};
 use super::{OdeSystem, SolverError};
 
 // Dormand & Prince (1980), Table 2 "RK5(4)7M"; HNW I, Table 5.2.
@@ -180,46 +182,6 @@ fn error_norm<const N: usize>(
     (sum / N as f64).sqrt()
 }
 
-/// HNW's starting step size (Sec. II.4): 1 % of the scaled ratio |y|/|f|,
-/// refined by a second-derivative estimate from one Euler step. One extra
-/// right-hand-side evaluation. The 1e-6 s fallbacks are HNW's, used only
-/// when y or f is (nearly) zero.
-fn initial_step<S: OdeSystem<N>, const N: usize>(
-    system: &S,
-    p: &DopriParams<N>,
-    t0: f64,
-    y0: &[f64; N],
-    f0: &[f64; N],
-    tally: &mut Tally,
-) -> f64 {
-    let sk = |i: usize| p.atol[i] + p.rtol * y0[i].abs();
-    let rms =
-        |v: &dyn Fn(usize) -> f64| ((0..N).map(|i| v(i).powi(2)).sum::<f64>() / N as f64).sqrt();
-    let d0 = rms(&|i| y0[i] / sk(i));
-    let d1 = rms(&|i| f0[i] / sk(i));
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
-        1e-6
-    } else {
-        0.01 * d0 / d1
-    }
-    .min(p.max_step_s);
-    let mut y1 = [0.0; N];
-    for i in 0..N {
-        y1[i] = y0[i] + h0 * f0[i];
-    }
-    let mut f1 = [0.0; N];
-    system.rhs(t0 + h0, &y1, &mut f1);
-    tally.evals(1);
-    let d2 = rms(&|i| (f1[i] - f0[i]) / sk(i)) / h0;
-    let d = d1.max(d2);
-    let h1 = if d <= 1e-15 || !d.is_finite() {
-        (h0 * 1e-3).max(1e-6)
-    } else {
-        (0.01 / d).powf(0.2)
-    };
-    (100.0 * h0).min(h1).min(p.max_step_s)
-}
-
 /// The adaptive stepper behind [`super::integrate_sampled`].
 pub(crate) struct Dopri5Stepper<const N: usize> {
     params: DopriParams<N>,
@@ -238,6 +200,13 @@ pub(crate) struct Dopri5Stepper<const N: usize> {
     after_reject: bool,
     dense: Dopri5Dense<N>,
     dense_ready: bool,
+    /// The system labels its pieces ([`OdeSystem::has_switches`]).
+    switches: bool,
+    /// The piece of f at `t_a` (0 without switches).
+    piece_a: u64,
+    /// Where the next step starts when the current one ended just before a
+    /// switch: the first double after it.
+    restart_s: Option<f64>,
 }
 
 impl<const N: usize> Dopri5Stepper<N> {
@@ -272,6 +241,33 @@ impl<const N: usize> Dopri5Stepper<N> {
             after_reject: false,
             dense: Dopri5Dense::new(y0, y0, &[[0.0; N]; 7], 0.0),
             dense_ready: false,
+            switches: system.has_switches(),
+            piece_a: if system.has_switches() {
+                system.piece(t0_s)
+            } else {
+                0
+            },
+            restart_s: None,
+        }
+    }
+
+    /// Moves the step start to `t_s` (the first double after a switch) with
+    /// the state held, and evaluates k₁ and the piece there.
+    #[inline(always)]
+    fn restart<S: OdeSystem<N>>(&mut self, system: &S, t_s: f64, tally: &mut Tally) {
+        self.t_a = t_s;
+        system.rhs(t_s, &self.y_a, &mut self.k[0]);
+        tally.evals(1);
+        self.piece_a = system.piece(t_s);
+    }
+
+    /// The switch a trial step to `t_b` would cross, if any.
+    #[inline(always)]
+    fn switch_before<S: OdeSystem<N>>(&self, system: &S, t_b: f64) -> Option<Switch> {
+        if self.switches && system.piece(t_b) != self.piece_a {
+            Some(locate(system, self.t_a, t_b, self.piece_a))
+        } else {
+            None
         }
     }
 }
@@ -284,21 +280,37 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
         grid: &Grid,
         tally: &mut Tally,
     ) -> Result<(), SolverError<E>> {
-        self.t_a = self.t_b;
         self.y_a = self.y_b;
-        self.k[0] = self.k[6];
         self.dense_ready = false;
+        match self.restart_s.take() {
+            // k₇ = f(t_b) is the previous piece's: start afresh past the switch.
+            Some(t_after) => self.restart(system, t_after, tally),
+            None => {
+                self.t_a = self.t_b;
+                self.k[0] = self.k[6];
+            }
+        }
         let p = self.params;
         let h_floor = p
             .min_step_s
             .max(ROUNDOFF_STEPS * f64::EPSILON * self.t_a.abs());
         loop {
             let h_try = self.h_next.min(p.max_step_s).max(h_floor);
-            let t_b = grid.step_end(self.t_a, self.t_a + h_try, LAST_STEP_STRETCH);
+            let mut t_b = grid.step_end(self.t_a, self.t_a + h_try, LAST_STEP_STRETCH);
+            let switch = self.switch_before(system, t_b);
+            if let Some(s) = switch {
+                if s.before_s <= self.t_a {
+                    // The switch is right after t_a: no step to take before it.
+                    self.restart(system, s.after_s, tally);
+                    continue;
+                }
+                t_b = s.before_s;
+            }
             let h = t_b - self.t_a;
             // Compare the request, not t_b − t_a, which rounding can leave
-            // a hair above the floor forever.
-            let at_floor = h_try <= h_floor || h <= h_floor;
+            // a hair above the floor forever; a step cut short by a switch
+            // is not at the floor for being short.
+            let at_floor = h_try <= h_floor || (switch.is_none() && h <= h_floor);
             stages(
                 system,
                 self.t_a,
@@ -345,7 +357,13 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 }
                 self.prev_err_pow = err.max(MIN_PREV_ERR).powf(BETA);
                 self.after_reject = false;
-                self.h_next = h_new;
+                self.h_next = match switch {
+                    // A step cut short says nothing of the step the next
+                    // piece allows: resume with the request.
+                    Some(_) => h_try,
+                    None => h_new,
+                };
+                self.restart_s = switch.map(|s| s.after_s);
                 self.t_b = t_b;
                 tally.accept(h, 6);
                 return Ok(());

@@ -4,7 +4,9 @@
 //! reading: 512 kHz, one step per output sample) and adaptive
 //! Dormand–Prince 5(4) with dense output. [`integrate_sampled`] runs either
 //! and delivers the state and its derivative at a uniform output rate that
-//! is independent of the internal step.
+//! is independent of the internal step. A system whose right-hand side
+//! jumps in time at instants it can label ([`OdeSystem::piece`], the
+//! bearing model's fault edges) gets its Dormand–Prince steps ended on them.
 //!
 //! Everything is generic over the system and its const dimension: states
 //! are stack arrays, the loop allocates nothing and the right-hand side is
@@ -21,9 +23,11 @@
 mod dense;
 mod dopri5;
 mod error;
+mod initial_step;
 mod method;
 mod rk4;
 mod sampled;
+mod switch;
 mod system;
 
 pub use dense::{hermite_cubic, Dopri5Dense};

@@ -236,6 +236,9 @@ pub(crate) fn check_state<const N: usize, E>(
 /// right-hand side evaluated at that interpolated state; at a step end the
 /// step's own state and end derivative (the next step's k₁) are reused. No
 /// step ends after the last sample time, so `rhs` is never called beyond it.
+/// When the system labels the pieces of f ([`OdeSystem::has_switches`]),
+/// Dormand–Prince ends each step on the switch it would cross and starts the
+/// next just past it (`switch.rs`); RK4 keeps its fixed grid.
 /// The hot loop is allocation-free and statically dispatched.
 ///
 /// # Errors

@@ -19,4 +19,23 @@ pub trait OdeSystem<const N: usize> {
     fn sample_rhs(&self, t_s: f64, y: &[f64; N], dydt: &mut [f64; N]) {
         self.rhs(t_s, y, dydt)
     }
+
+    /// Whether f jumps in t at instants [`Self::piece`] can tell apart
+    /// (a roller meeting a fault edge). Asked once per integration; when
+    /// false, [`Self::piece`] is never called. Defaults to false: f is
+    /// taken as smooth in t, and the adaptive method's error control alone
+    /// deals with any jump.
+    fn has_switches(&self) -> bool {
+        false
+    }
+
+    /// A label of the smooth piece of f(·, y) that holds at `t_s`: constant
+    /// between two switches, different on the two sides of each. It must be
+    /// computed with the very arithmetic of [`Self::rhs`], so that at every
+    /// double t the label and f agree on which side of a switch t lies.
+    /// The adaptive stepper ends its steps on switches
+    /// (see [`super::integrate_sampled`]).
+    fn piece(&self, _t_s: f64) -> u64 {
+        0
+    }
 }
