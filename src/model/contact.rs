@@ -122,6 +122,31 @@ pub(crate) enum DepthRule {
     FirstRoller { depth_m: f64 },
 }
 
+impl DepthRule {
+    /// The race fault the rollers are tested against ([`NO_RACE`] if none)
+    /// and roller 1's own drop, m.
+    #[inline(always)]
+    pub(crate) fn drops(&self) -> (RaceFault, f64) {
+        match *self {
+            DepthRule::Healthy => (NO_RACE, 0.0),
+            DepthRule::Race {
+                cos_centre,
+                sin_centre,
+                geometry,
+            } => (
+                RaceFault {
+                    cos_centre,
+                    sin_centre,
+                    cos_half_arc: geometry.cos_half_arc,
+                    depth_m: geometry.depth_m,
+                },
+                0.0,
+            ),
+            DepthRule::FirstRoller { depth_m } => (NO_RACE, depth_m),
+        }
+    }
+}
+
 /// Contact law constants of a bearing.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ContactLaw {
@@ -148,23 +173,7 @@ pub(crate) unsafe fn bearing_forces<const S: usize>(
     approaches_m: [(f64, f64); S],
 ) -> [(f64, f64); S] {
     let side = |rule: &DepthRule, approach_m| {
-        let (race, first_roller_depth_m) = match *rule {
-            DepthRule::Healthy => (NO_RACE, 0.0),
-            DepthRule::Race {
-                cos_centre,
-                sin_centre,
-                geometry,
-            } => (
-                RaceFault {
-                    cos_centre,
-                    sin_centre,
-                    cos_half_arc: geometry.cos_half_arc,
-                    depth_m: geometry.depth_m,
-                },
-                0.0,
-            ),
-            DepthRule::FirstRoller { depth_m } => (NO_RACE, depth_m),
-        };
+        let (race, first_roller_depth_m) = rule.drops();
         SideLoad {
             approach_m,
             race,

@@ -352,6 +352,15 @@ impl OdeSystem<STATE_LEN> for BearingModel {
         };
         self.on_fastest_path(part, t_s, y, dydt)
     }
+
+    fn has_switches(&self) -> bool {
+        self.has_fault_edges()
+    }
+
+    #[inline]
+    fn piece(&self, t_s: f64) -> u64 {
+        self.fault_edge_piece(t_s)
+    }
 }
 
 /// Which derivative a call computes.

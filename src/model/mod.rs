@@ -29,7 +29,7 @@ mod params;
 mod preset;
 mod roller_loop;
 mod state;
-
+mod switches;
 mod variant;
 
 pub use contact::{pow_10_9, pow_10_9_cbrt, pow_10_9_powf, HERTZ_EXPONENT};

@@ -101,6 +101,17 @@ pub(crate) const NO_RACE: RaceFault = RaceFault {
     depth_m: 0.0,
 };
 
+impl RaceFault {
+    /// Whether a roller at direction (c, s) is over the fault: the one copy
+    /// of the test that the deflections and the solver's fault-edge
+    /// location ([`crate::solver::OdeSystem::piece`]) share, so both put
+    /// every instant on the same side of an edge.
+    #[inline(always)]
+    pub fn covers(&self, c: f64, s: f64) -> bool {
+        c * self.cos_centre + s * self.sin_centre > self.cos_half_arc
+    }
+}
+
 /// One bearing's share of a force evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct SideLoad {
@@ -270,8 +281,7 @@ fn deflection(side: &SideLoad, law: &ContactLaw, c: f64, s: f64, gap: f64, first
     let (dx, dy) = side.approach_m;
     let race = side.race;
     let mut delta = dx * c + dy * s - law.clearance_m - gap - first * side.first_roller_depth_m;
-    let over = c * race.cos_centre + s * race.sin_centre > race.cos_half_arc;
-    delta -= if over { race.depth_m } else { 0.0 };
+    delta -= if race.covers(c, s) { race.depth_m } else { 0.0 };
     delta
 }
 

@@ -1,0 +1,113 @@
+//! The model's fault edges as the solver sees them
+//! ([`OdeSystem::piece`]): the label changes exactly where the contact
+//! force jumps, for every fault kind under both variants, so a step the
+//! solver ends on a switch never holds part of the other side.
+
+use axlebox::model::{BearingModel, Fault, FaultKind, ModelParams, Side, Variant, STATE_LEN};
+use axlebox::solver::OdeSystem;
+use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
+
+/// Inner ring pushed down onto the outer ring by this much, m: deeper than
+/// a 1 mm fault's 11 µm drop, so a roller in the lower half stays in
+/// contact over the fault and its load changes there rather than vanishing
+/// in both pieces.
+const PRESS_M: f64 = 5e-5;
+
+/// Scan step, s: well under the ≥ 19 µs a roller takes to cross a 0.2 mm
+/// outer fault at 2000 rpm, so no edge pair hides between two probes.
+const SCAN_STEP_S: f64 = 1e-6;
+
+/// Edges examined per fault.
+const EDGES: usize = 12;
+
+/// Smallest jump of the right outer ring's vertical acceleration that
+/// counts as a fault edge's, m/s²: a roller's load changing by the drop's
+/// share (thousands of m/s² here); the continuous part changes by far less
+/// than 1e-6 of it between adjacent doubles of t.
+const EDGE_JUMP_M_S2: f64 = 1.0;
+/// Largest change of that acceleration between two adjacent doubles of t on
+/// the same side of an edge, as a fraction of the edge's jump.
+const SMOOTH_FRACTION: f64 = 1e-6;
+
+fn model(kind: FaultKind, variant: Variant) -> BearingModel {
+    BearingModel::new(
+        ModelParams::crh_axlebox(),
+        Fault::new(kind, 1e-3),
+        variant,
+        SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
+    )
+    .expect("model")
+}
+
+/// Adjacent doubles (lo, hi) with piece(lo) = piece(`t_a`) ≠ piece(hi).
+fn bracket(m: &BearingModel, t_a: f64, t_b: f64) -> (f64, f64) {
+    let p = m.piece(t_a);
+    let (mut lo, mut hi) = (t_a, t_b);
+    while hi.next_down() > lo {
+        let mid = lo + 0.5 * (hi - lo);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if m.piece(mid) == p {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (lo, hi)
+}
+
+#[test]
+fn only_a_faulty_bearing_has_switches() {
+    for variant in Variant::BOTH {
+        assert!(!model(FaultKind::None, variant).has_switches());
+        for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+            assert!(model(kind, variant).has_switches(), "{kind:?}");
+        }
+    }
+}
+
+#[test]
+fn the_piece_changes_exactly_where_the_contact_force_jumps() {
+    let a_y = Side::Right.dofs().outer_y.velocity();
+    for variant in Variant::BOTH {
+        for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+            let m = model(kind, variant);
+            // 2 s into Eq. 25: the shaft turns at ~1000 rpm.
+            let t0_s = 2.0;
+            let mut y = m.equilibrium(t0_s).expect("equilibrium");
+            y[Side::Right.dofs().inner_y.position()] -= PRESS_M;
+            let accel = |t_s: f64| {
+                let mut dydt = [0.0; STATE_LEN];
+                m.rhs(t_s, &y, &mut dydt);
+                dydt[a_y]
+            };
+            let (mut t, mut found, mut jumps) = (t0_s, 0, 0);
+            while found < EDGES {
+                assert!(t < t0_s + 1.0, "{variant:?} {kind:?}: too few edges");
+                let next = t + SCAN_STEP_S;
+                if m.piece(next) != m.piece(t) {
+                    let (lo, hi) = bracket(&m, t, next);
+                    assert_eq!(lo.next_up(), hi);
+                    let before = (accel(lo) - accel(lo.next_down())).abs();
+                    let jump = (accel(hi) - accel(lo)).abs();
+                    let after = (accel(hi.next_up()) - accel(hi)).abs();
+                    // A label one double off the force would put the jump
+                    // before or after the bracket.
+                    if before.max(jump).max(after) >= EDGE_JUMP_M_S2 {
+                        jumps += 1;
+                        assert!(
+                            before <= SMOOTH_FRACTION * jump && after <= SMOOTH_FRACTION * jump,
+                            "{variant:?} {kind:?} at {lo} s: jump {jump:e}, \
+                             before {before:e}, after {after:e}"
+                        );
+                    }
+                    found += 1;
+                }
+                t = next;
+            }
+            assert!(jumps > 0, "{variant:?} {kind:?}: no edge moved the force");
+            println!("{variant:?} {kind:?}: {jumps} of {EDGES} edges moved the force");
+        }
+    }
+}
