@@ -5,8 +5,11 @@
 //! acceleration against RK4 at 1/16 of the default step (the reference).
 //!
 //! ```sh
-//! cargo run --release --example integrator_accuracy [-- DURATION_S [VARIANT]]
+//! cargo run --release --example integrator_accuracy [-- DURATION_S [VARIANT [RTOLS]]]
 //! ```
+//!
+//! RTOLS is a comma-separated list of Dormand–Prince relative tolerances
+//! (default 1e-3,1e-4,1e-5,1e-6,1e-8).
 
 use std::time::Instant;
 
@@ -47,6 +50,11 @@ fn main() {
         Some("consistent") => Variant::Consistent,
         _ => Variant::Paper,
     };
+    let rtols: Vec<f64> = args.get(3).map_or(vec![1e-3, 1e-4, 1e-5, 1e-6, 1e-8], |s| {
+        s.split(',')
+            .map(|v| v.trim().parse().expect("a relative tolerance"))
+            .collect()
+    });
     let base = SimulationSpec {
         bearing: "crh-axlebox".into(),
         variant,
@@ -74,7 +82,7 @@ fn main() {
         "RK4 h = 1/512000 s: {t_rk4:.3} s, {n_rk4} rhs evaluations, rel. RMS error {:.3e}",
         rel_rms(&rk4, &reference)
     );
-    for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-8] {
+    for rtol in rtols {
         let (dp, t_dp, n_dp) = run(&with(Method::dormand_prince(rtol, 1e-12)));
         println!(
             "Dormand-Prince rtol {rtol:e}: {t_dp:.3} s, {n_dp} rhs evaluations, rel. RMS error {:.3e}",
