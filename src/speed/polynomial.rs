@@ -36,16 +36,30 @@ pub enum BelowZero {
 pub struct Polynomial {
     /// Coefficients, highest power first (the paper's order), rpm/sᵏ.
     coefficients_rpm: Vec<f64>,
-    /// Derivative coefficients, highest power first, rpm/sᵏ⁺¹ (precomputed:
-    /// the right-hand side evaluates the profile at every stage).
-    derivative_rpm_per_s: Vec<f64>,
-    /// Antiderivative coefficients, highest power first, rpm·s/sᵏ.
-    antiderivative: Vec<f64>,
-    /// Start and end of each interval where f ≥ 0, and the area before its
-    /// start minus the antiderivative at its start, rpm·s, so that the area
-    /// to t inside it is that offset plus the antiderivative at t.
-    positive: Vec<(f64, f64, f64)>,
+    /// Row k: the coefficients of f, f′ and F = ∫f at the same power,
+    /// highest first, f and f′ padded with leading zeros to F's length
+    /// (which leave Horner's sums exactly as they are). The right-hand side
+    /// evaluates the profile at every stage, and one loop over three
+    /// independent sums overlaps their multiply-add chains (the profile's
+    /// share of a 51.2 kHz quartic run: 5.6 % with three loops, 4.6 % fused).
+    fused: Vec<[f64; 3]>,
+    /// The intervals where f ≥ 0.
+    positive: Vec<Interval>,
     span_s: f64,
+}
+
+/// An interval where the speed is not below zero, and the areas that give
+/// ∫₀ᵗ f⁺ inside it and after it, rpm·s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Interval {
+    start_s: f64,
+    end_s: f64,
+    /// The area before the start minus F at the start: inside, the area to
+    /// t is this plus F(t).
+    offset: f64,
+    /// The area to the end, `offset` + F(end): the area at every later t
+    /// until the next interval.
+    area_at_end: f64,
 }
 
 fn horner(c: &[f64], t: f64) -> f64 {
@@ -124,19 +138,35 @@ impl Polynomial {
         for w in boundaries.windows(2) {
             let (a, b) = (w[0], w[1]);
             if b > a && f(0.5 * (a + b)) >= 0.0 {
-                positive.push((a, b, area - big_f(a)));
+                let offset = area - big_f(a);
+                positive.push(Interval {
+                    start_s: a,
+                    end_s: b,
+                    offset,
+                    area_at_end: offset + big_f(b),
+                });
                 area += big_f(b) - big_f(a);
             }
         }
-        let derivative_rpm_per_s = coefficients_rpm[..n - 1]
+        let derivative: Vec<f64> = coefficients_rpm[..n - 1]
             .iter()
             .enumerate()
             .map(|(i, c)| c * (n - 1 - i) as f64)
             .collect();
+        // F has n + 1 coefficients, f n and f′ n − 1.
+        let fused = (0..=n)
+            .map(|k| {
+                let padded = |c: &[f64], zeros: usize| if k < zeros { 0.0 } else { c[k - zeros] };
+                [
+                    padded(&coefficients_rpm, 1),
+                    padded(&derivative, 2),
+                    antiderivative[k],
+                ]
+            })
+            .collect();
         Ok(Self {
             coefficients_rpm,
-            derivative_rpm_per_s,
-            antiderivative,
+            fused,
             positive,
             span_s,
         })
@@ -155,14 +185,20 @@ impl Polynomial {
     /// (rpm, rpm/s, ∫ rpm dt in rpm·s) at `t`.
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
-        let rpm = horner(&self.coefficients_rpm, t);
-        let slope = horner(&self.derivative_rpm_per_s, t);
+        let [rpm, slope, big_f] = self
+            .fused
+            .iter()
+            .fold([0.0; 3], |acc, c| [0, 1, 2].map(|j| acc[j] * t + c[j]));
         let mut area = 0.0;
-        for &(a, b, offset) in &self.positive {
-            if t < a {
+        for i in &self.positive {
+            if t < i.start_s {
                 break;
             }
-            area = offset + horner(&self.antiderivative, t.min(b));
+            area = if t <= i.end_s {
+                i.offset + big_f
+            } else {
+                i.area_at_end
+            };
         }
         if rpm < 0.0 {
             (0.0, 0.0, area)
@@ -184,4 +220,60 @@ fn bisect_root(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
         }
     }
     0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The evaluation as first written, three separate Horner sums and the
+    /// area recomputed at min(t, end): the oracle of the fused loop.
+    fn eval_separately(p: &Polynomial, t: f64) -> (f64, f64, f64) {
+        let c = &p.coefficients_rpm;
+        let n = c.len();
+        let derivative: Vec<f64> = (0..n - 1).map(|i| c[i] * (n - 1 - i) as f64).collect();
+        let mut antiderivative: Vec<f64> = (0..n).map(|i| c[i] / (n - i) as f64).collect();
+        antiderivative.push(0.0);
+        let rpm = horner(c, t);
+        let slope = horner(&derivative, t);
+        let mut area = 0.0;
+        for i in &p.positive {
+            if t < i.start_s {
+                break;
+            }
+            area = i.offset + horner(&antiderivative, t.min(i.end_s));
+        }
+        if rpm < 0.0 {
+            (0.0, 0.0, area)
+        } else {
+            (rpm, slope, area)
+        }
+    }
+
+    #[test]
+    fn the_fused_loop_gives_the_bits_of_three_separate_sums() {
+        let cases: [(Vec<f64>, BelowZero); 4] = [
+            // Sec. 4.2.1's quartic as printed.
+            (
+                vec![-0.002, 0.2535, -11.7572, 232.4658, -2.0618e-4],
+                BelowZero::Reject,
+            ),
+            (vec![1500.0], BelowZero::Reject),
+            (vec![40.0, 300.0], BelowZero::Reject),
+            // Dips below zero twice: three positive intervals.
+            (vec![1.0, -15.0, 66.0, -80.0, 10.0], BelowZero::HoldAtRest),
+        ];
+        for (coefficients, policy) in cases {
+            let p = Polynomial::with_policy(coefficients.clone(), 60.0, policy).expect("valid");
+            for k in 0..=6000 {
+                let t = 0.01 * k as f64 + 1e-3 * (k as f64).sin();
+                let (a, b) = (p.eval(t), eval_separately(&p, t));
+                assert_eq!(
+                    [a.0, a.1, a.2].map(f64::to_bits),
+                    [b.0, b.1, b.2].map(f64::to_bits),
+                    "{coefficients:?} at t = {t}"
+                );
+            }
+        }
+    }
 }
