@@ -294,6 +294,18 @@ impl BearingModel {
         }
     }
 
+    /// The race fault's centre θ_c at this instant, rad: fixed, or turning
+    /// with the shaft; `None` for a roller defect or a healthy bearing.
+    pub(crate) fn race_centre_rad(&self, shaft: &ShaftState) -> Option<f64> {
+        match self.motion {
+            FaultMotion::FixedRace { .. } => Some(self.fault.centre_angle_rad),
+            FaultMotion::TurningRace { .. } => Some(self.fault.centre_angle_rad + shaft.angle_rad),
+            FaultMotion::None
+            | FaultMotion::RollerPosition { .. }
+            | FaultMotion::RollerSpin { .. } => None,
+        }
+    }
+
     /// (cos φ, sin φ) if any term needs it, else zeros.
     #[inline(always)]
     pub(crate) fn shaft_trig(&self, shaft: &ShaftState) -> (f64, f64) {
