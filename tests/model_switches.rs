@@ -19,6 +19,9 @@ const SCAN_STEP_S: f64 = 1e-6;
 
 /// Edges examined per fault.
 const EDGES: usize = 12;
+/// Longest scan for them, s: a roller meets a fault edge every few
+/// milliseconds at ~1000 rpm, so a second holds hundreds.
+const SCAN_SPAN_S: f64 = 1.0;
 
 /// Smallest jump of the right outer ring's vertical acceleration that
 /// counts as a fault edge's, m/s²: a roller's load changing by the drop's
@@ -43,10 +46,11 @@ fn model(kind: FaultKind, variant: Variant) -> BearingModel {
 fn bracket(m: &BearingModel, t_a: f64, t_b: f64) -> (f64, f64) {
     let p = m.piece(t_a);
     let (mut lo, mut hi) = (t_a, t_b);
-    while hi.next_down() > lo {
+    loop {
         let mid = lo + 0.5 * (hi - lo);
+        // Adjacent doubles: the midpoint rounds onto one of them.
         if mid <= lo || mid >= hi {
-            break;
+            return (lo, hi);
         }
         if m.piece(mid) == p {
             lo = mid;
@@ -54,7 +58,6 @@ fn bracket(m: &BearingModel, t_a: f64, t_b: f64) -> (f64, f64) {
             hi = mid;
         }
     }
-    (lo, hi)
 }
 
 #[test]
@@ -84,7 +87,10 @@ fn the_piece_changes_exactly_where_the_contact_force_jumps() {
             };
             let (mut t, mut found, mut jumps) = (t0_s, 0, 0);
             while found < EDGES {
-                assert!(t < t0_s + 1.0, "{variant:?} {kind:?}: too few edges");
+                assert!(
+                    t < t0_s + SCAN_SPAN_S,
+                    "{variant:?} {kind:?}: too few edges"
+                );
                 let next = t + SCAN_STEP_S;
                 if m.piece(next) != m.piece(t) {
                     let (lo, hi) = bracket(&m, t, next);

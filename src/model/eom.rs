@@ -384,17 +384,6 @@ enum Part {
     RightSample,
 }
 
-/// The outer ring's and resonator's states of one bearing, m and m/s.
-#[derive(Debug, Clone, Copy)]
-struct OuterRing {
-    x_m: f64,
-    y_m: f64,
-    vx_m_per_s: f64,
-    vy_m_per_s: f64,
-    resonator_y_m: f64,
-    resonator_vy_m_per_s: f64,
-}
-
 impl BearingModel {
     /// The derivative `part` on this CPU's code path.
     ///
@@ -467,12 +456,18 @@ impl BearingModel {
         }
     }
 
-    /// Accelerations of one bearing's outer ring (x, y) and resonator (y)
-    /// under the contact force `force_n` (Eq. 2's or Eq. 3's outer-ring
-    /// lines and Eq. 4), m/s²: the one copy of these equations both
-    /// derivatives use.
+    /// Writes the accelerations of `side`'s outer ring (x, y) and resonator
+    /// (y) under the contact force `force_n` (Eq. 2's or Eq. 3's outer-ring
+    /// lines and Eq. 4), m/s², into their places in `dydt`: the one copy of
+    /// these equations both derivatives use.
     #[inline(always)]
-    fn outer_accelerations(&self, ring: OuterRing, force_n: (f64, f64)) -> [f64; 3] {
+    fn outer_accelerations(
+        &self,
+        side: Side,
+        y: &[f64; STATE_LEN],
+        force_n: (f64, f64),
+        dydt: &mut [f64; STATE_LEN],
+    ) {
         let p = &self.params;
         let (k2, c2) = (
             p.rings.outer_ring_stiffness_n_per_m,
@@ -487,20 +482,22 @@ impl BearingModel {
             self.inverse_mass_per_kg.resonator,
         );
         let (co, f_out) = (self.cos_outer, self.outer_load_n);
-        let OuterRing {
-            x_m: x2,
-            y_m: y2,
-            vx_m_per_s: vx2,
-            vy_m_per_s: vy2,
-            resonator_y_m: yb,
-            resonator_vy_m_per_s: vb,
-        } = ring;
+        let d = side.dofs();
+        let (x2, y2, yb) = (
+            y[d.outer_x.position()],
+            y[d.outer_y.position()],
+            y[d.resonator_y.position()],
+        );
+        let (vx2, vy2, vb) = (
+            y[d.outer_x.velocity()],
+            y[d.outer_y.velocity()],
+            y[d.resonator_y.velocity()],
+        );
         let (fx, fy) = force_n;
-        [
-            (-c2 * vx2 - k2 * x2 + fx * co) * inv_m2,
-            (-(c2 + cb) * vy2 - (k2 + kb) * y2 + kb * yb + cb * vb + fy * co + f_out) * inv_m2,
-            (-cb * (vb - vy2) - kb * (yb - y2)) * inv_mb,
-        ]
+        dydt[d.outer_x.velocity()] = (-c2 * vx2 - k2 * x2 + fx * co) * inv_m2;
+        dydt[d.outer_y.velocity()] =
+            (-(c2 + cb) * vy2 - (k2 + kb) * y2 + kb * yb + cb * vb + fy * co + f_out) * inv_m2;
+        dydt[d.resonator_y.velocity()] = (-cb * (vb - vy2) - kb * (yb - y2)) * inv_mb;
     }
 
     /// [`SampledBearings::RightOnly`]: the right outer ring's and
@@ -522,28 +519,17 @@ impl BearingModel {
         let shaft = self.speed.state(t_s);
         let set = self.roller_set_direction(&shaft);
         let trig = self.shaft_trig(&shaft);
-        let [_, _, xr1, yr1, xr2, yr2, yrb, _, _, _, _, _, _, _, _, _, vxr2, vyr2, vrb, _, _, _, _, _] =
-            *y;
+        let d = Side::Right.dofs();
+        let approach_m = (
+            y[d.inner_x.position()] - y[d.outer_x.position()],
+            y[d.inner_y.position()] - y[d.outer_y.position()],
+        );
         let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
         // SAFETY: the caller's contract.
-        let [(fxr, fyr)] = bearing_forces(
-            path,
-            &self.rollers,
-            &self.law,
-            [&rule_r],
-            set,
-            [(xr1 - xr2, yr1 - yr2)],
-        );
-        let ring = OuterRing {
-            x_m: xr2,
-            y_m: yr2,
-            vx_m_per_s: vxr2,
-            vy_m_per_s: vyr2,
-            resonator_y_m: yrb,
-            resonator_vy_m_per_s: vrb,
-        };
+        let [force_r] =
+            bearing_forces(path, &self.rollers, &self.law, [&rule_r], set, [approach_m]);
         dydt.fill(f64::NAN);
-        dydt[16..19].copy_from_slice(&self.outer_accelerations(ring, (fxr, fyr)));
+        self.outer_accelerations(Side::Right, y, force_r, dydt);
     }
 
     /// Eqs. 1–4 with the contact forces of Eqs. 5–16, the roller loop on
@@ -563,7 +549,8 @@ impl BearingModel {
         let set = self.roller_set_direction(&shaft);
         let trig = self.shaft_trig(&shaft);
         let (fx_u, fy_u) = self.unbalance_n(t_s, &shaft, trig);
-        let [xc, yc, xr1, yr1, xr2, yr2, yrb, xl1, yl1, xl2, yl2, ylb, vxc, vyc, vxr1, vyr1, vxr2, vyr2, vrb, vxl1, vyl1, vxl2, vyl2, vlb] =
+        // The outer rings and resonators are read by `outer_accelerations`.
+        let [xc, yc, xr1, yr1, xr2, yr2, _, xl1, yl1, xl2, yl2, _, vxc, vyc, vxr1, vyr1, _, _, _, vxl1, vyl1, _, _, _] =
             *y;
 
         let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
@@ -604,28 +591,12 @@ impl BearingModel {
         dydt[14] = (-c1 * vxr1 - k1 * xr1 + kr * (xc - xr1) - fxr * ci) * inv_m1;
         dydt[15] = (-c1 * vyr1 - k1 * yr1 + kr * (yc - yr1) - fyr * ci - f_in) * inv_m1;
         // Eq. 2's outer ring and Eq. 4, first line: right resonator.
-        let right = OuterRing {
-            x_m: xr2,
-            y_m: yr2,
-            vx_m_per_s: vxr2,
-            vy_m_per_s: vyr2,
-            resonator_y_m: yrb,
-            resonator_vy_m_per_s: vrb,
-        };
-        dydt[16..19].copy_from_slice(&self.outer_accelerations(right, (fxr, fyr)));
+        self.outer_accelerations(Side::Right, y, (fxr, fyr), dydt);
         // Eq. 3: left bearing.
         dydt[19] = (-c1 * vxl1 - k1 * xl1 + kr * (xc - xl1) - fxl * ci) * inv_m1;
         dydt[20] = (-c1 * vyl1 - k1 * yl1 + kr * (yc - yl1) - fyl * ci - f_in) * inv_m1;
         // Eq. 3's outer ring and Eq. 4, second line (its typo ẏ_rb → ẏ_lb
         // corrected: the left resonator moves against the left ring).
-        let left = OuterRing {
-            x_m: xl2,
-            y_m: yl2,
-            vx_m_per_s: vxl2,
-            vy_m_per_s: vyl2,
-            resonator_y_m: ylb,
-            resonator_vy_m_per_s: vlb,
-        };
-        dydt[21..24].copy_from_slice(&self.outer_accelerations(left, (fxl, fyl)));
+        self.outer_accelerations(Side::Left, y, (fxl, fyl), dydt);
     }
 }

@@ -8,9 +8,10 @@ use super::contact::DepthRule;
 use super::{BearingModel, FaultKind};
 
 impl BearingModel {
-    /// Whether the model has fault edges: any fault.
+    /// Whether the model has fault edges: any fault (a validated fault has a
+    /// positive depth).
     pub(crate) fn has_fault_edges(&self) -> bool {
-        self.fault().kind != FaultKind::None && self.fault_geometry().depth_m > 0.0
+        self.fault().kind != FaultKind::None
     }
 
     /// Which rollers of the faulty bearing are over the fault at `t_s`, as a
@@ -51,11 +52,10 @@ impl BearingModel {
                 match self.race_centre_rad(&shaft) {
                     Some(centre_rad) if 2 * reach + 1 < n => {
                         let offset = (centre_rad - self.roller_ratio * shaft.angle_rad) / pitch_rad;
-                        // Rounded and wrapped in integers (`round` and f64's
-                        // remainder are libm calls).
-                        let whole = offset as i64;
-                        let frac = offset - whole as f64;
-                        let rounded = whole + i64::from(frac > 0.5) - i64::from(frac < -0.5);
+                        // Rounded as `speed::trig` rounds its quadrant and
+                        // wrapped in integers (`round` and f64's remainder
+                        // are libm calls).
+                        let rounded = (offset + 0.5f64.copysign(offset)) as i64;
                         let nearest = rounded.rem_euclid(n as i64) as usize;
                         (0..=2 * reach).fold(0, |mask, k| test(mask, (nearest + n + k - reach) % n))
                     }

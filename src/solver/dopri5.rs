@@ -227,6 +227,7 @@ impl<const N: usize> Dopri5Stepper<N> {
         };
         let mut k = [[0.0; N]; 7];
         k[6] = *f0;
+        let switches = system.has_switches();
         Dopri5Stepper {
             params,
             runaway_bound,
@@ -241,12 +242,8 @@ impl<const N: usize> Dopri5Stepper<N> {
             after_reject: false,
             dense: Dopri5Dense::new(y0, y0, &[[0.0; N]; 7], 0.0),
             dense_ready: false,
-            switches: system.has_switches(),
-            piece_a: if system.has_switches() {
-                system.piece(t0_s)
-            } else {
-                0
-            },
+            switches,
+            piece_a: if switches { system.piece(t0_s) } else { 0 },
             restart_s: None,
         }
     }
