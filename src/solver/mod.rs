@@ -20,6 +20,7 @@
 //! - L. F. Shampine, "Some practical Runge–Kutta formulas", *Math. Comp.* 46
 //!   (1986) 135–150.
 
+mod batch;
 mod dense;
 mod dopri5;
 mod error;
@@ -30,6 +31,7 @@ mod sampled;
 mod switch;
 mod system;
 
+pub use batch::{SampleBatch, SAMPLE_BATCH};
 pub use dense::{hermite_cubic, Dopri5Dense};
 pub use dopri5::{dopri5_step, Dopri5Step};
 pub use error::SolverError;

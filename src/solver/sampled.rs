@@ -1,6 +1,7 @@
 //! The sampled driver: integrate and hand the state to a sink at a uniform
 //! output rate, independent of the internal step.
 
+use super::batch::PendingSamples;
 use super::dopri5::Dopri5Stepper;
 use super::method::{check_dopri, check_rk4_step, check_runaway, Method};
 use super::rk4::Rk4Stepper;
@@ -25,7 +26,8 @@ pub struct Sample<'a, const N: usize> {
     /// Right-hand side f(`t_s`, `y`), evaluated at this very state: the
     /// step's own derivative where a step ends on the sample, else
     /// [`OdeSystem::sample_rhs`] (which a system may restrict to the
-    /// components its sink reads).
+    /// components its sink reads), possibly through
+    /// [`OdeSystem::sample_rhs_batch`].
     pub dydt: &'a [f64; N],
 }
 
@@ -233,7 +235,8 @@ pub(crate) fn check_state<const N: usize, E>(
 /// The internal step is independent of the output rate. Between step ends
 /// the state comes from the method's interpolant (cubic Hermite for RK4,
 /// the 4th-order continuous extension for Dormand–Prince) and `dydt` is the
-/// right-hand side evaluated at that interpolated state; at a step end the
+/// right-hand side evaluated at that interpolated state, eight samples at a
+/// time ([`OdeSystem::sample_rhs_batch`], `batch.rs`); at a step end the
 /// step's own state and end derivative (the next step's k₁) are reused. No
 /// step ends after the last sample time, so `rhs` is never called beyond it.
 /// When the system labels the pieces of f ([`OdeSystem::has_switches`]),
@@ -358,8 +361,7 @@ where
     T: Stepper<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
-    let mut y = [0.0; N];
-    let mut dydt = [0.0; N];
+    let mut pending = PendingSamples::new();
     let mut k = 0;
     // Before the first step the stepper's "current step" is the point t₀,
     // so sample 0 takes the reuse branch.
@@ -371,32 +373,35 @@ where
             if t_s > t_b {
                 break;
             }
-            let sample = if t_s == t_b {
+            if t_s == t_b {
+                // The samples before it go out first, in order.
+                let evals = pending.flush(system, &mut on_sample)?;
+                tally.evals(evals);
                 let (y_b, f_b) = stepper.end();
-                Sample {
+                on_sample(Sample {
                     index: k,
                     t_s,
                     y: y_b,
                     dydt: f_b,
-                }
+                })
+                .map_err(SolverError::Sink)?;
             } else {
-                stepper.interpolate(t_s, &mut y);
-                system.sample_rhs(t_s, &y, &mut dydt);
-                tally.evals(1);
-                Sample {
-                    index: k,
-                    t_s,
-                    y: &y,
-                    dydt: &dydt,
+                stepper.interpolate(t_s, pending.push(k, t_s));
+                if pending.is_full() {
+                    let evals = pending.flush(system, &mut on_sample)?;
+                    tally.evals(evals);
                 }
-            };
-            on_sample(sample).map_err(SolverError::Sink)?;
+            }
             k += 1;
             t_s = grid.time(k);
         }
         if k == grid.n_samples {
+            let evals = pending.flush(system, &mut on_sample)?;
+            tally.evals(evals);
             return Ok(());
         }
+        // Pending samples wait across the step: their states are already
+        // interpolated, and a full batch costs less per sample.
         stepper.advance(system, grid, tally)?;
     }
 }

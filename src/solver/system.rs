@@ -1,3 +1,5 @@
+use super::batch::SampleBatch;
+
 /// A first-order ODE system dy/dt = f(t, y) of fixed dimension `N`.
 ///
 /// The dimension is a const generic so states live on the stack and the
@@ -18,6 +20,19 @@ pub trait OdeSystem<const N: usize> {
     #[inline]
     fn sample_rhs(&self, t_s: f64, y: &[f64; N], dydt: &mut [f64; N]) {
         self.rhs(t_s, y, dydt)
+    }
+
+    /// Writes the derivatives of a batch of output samples: entry i of
+    /// `batch.dydt` as [`Self::sample_rhs`] would write it at (`batch.t_s[i]`,
+    /// `batch.y[i]`), for i < `batch.len`. A system that can evaluate several
+    /// instants faster together overrides it; it must give the same bits
+    /// as [`Self::sample_rhs`] one sample at a time, so that batching never
+    /// changes a record. Defaults to that loop.
+    #[inline]
+    fn sample_rhs_batch(&self, batch: &mut SampleBatch<N>) {
+        for i in 0..batch.len {
+            self.sample_rhs(batch.t_s[i], &batch.y[i], &mut batch.dydt[i]);
+        }
     }
 
     /// Whether f jumps in t at instants [`Self::piece`] can tell apart
