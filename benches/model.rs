@@ -1,6 +1,7 @@
-//! Cost of the model's right-hand side: one evaluation and one right-bearing
-//! sample derivative (paper and consistent variants, outer fault,
-//! mid-profile state), the contact power law against its alternatives, and
+//! Cost of the model's right-hand side: one evaluation, one right-bearing
+//! sample derivative and a batch of eight sample derivatives, full and
+//! right-bearing (paper and consistent variants, outer fault, mid-profile
+//! state), the contact power law against its alternatives, and
 //! 0.1 s of the Eq. 25 outer-fault case with a plain RK4 at 1/512000 s
 //! (51 200 steps, 204 800 evaluations).
 
@@ -10,7 +11,7 @@ use axlebox::model::{
     pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, FaultKind, ModelParams,
     SampledBearings, Variant,
 };
-use axlebox::solver::OdeSystem;
+use axlebox::solver::{OdeSystem, SampleBatch, SAMPLE_BATCH};
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
@@ -81,6 +82,24 @@ fn bench_rhs(c: &mut Criterion) {
                 black_box(&dydt);
             })
         });
+        // Eight output samples 1/512000 s apart, as the sample loop hands
+        // them over between step ends: per batch, so divide by eight.
+        let mut batch = SampleBatch::new();
+        let mut y_i = y;
+        for i in 0..SAMPLE_BATCH {
+            batch.t_s[i] = t + i as f64 / FS_HZ;
+            batch.y[i] = y_i;
+            rk4(&m, batch.t_s[i], &mut y_i, 1.0 / FS_HZ, 1);
+        }
+        batch.len = SAMPLE_BATCH;
+        for (name, sys) in [("both", &m), ("right", &right)] {
+            group.bench_function(format!("{}_outer_batch8_{name}", variant.name()), |b| {
+                b.iter(|| {
+                    sys.sample_rhs_batch(black_box(&mut batch));
+                    black_box(&batch.dydt);
+                })
+            });
+        }
     }
     group.finish();
 }

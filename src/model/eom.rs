@@ -1,14 +1,17 @@
 //! The equations of motion (Eqs. 1–4 with the contact of Eqs. 5–16) as an
-//! [`OdeSystem<24>`].
+//! [`crate::solver::OdeSystem<24>`] (the derivative itself is in
+//! `eom/derivative.rs`, its batched form in `eom/sample_batch.rs`).
 
-use crate::solver::OdeSystem;
+mod derivative;
+mod sample_batch;
+
 use crate::speed::{ShaftState, SpeedProfile};
 
-use super::contact::{bearing_forces, ContactLaw, DepthRule};
+use super::contact::{ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
-use super::roller_loop::{InstructionSet, RollerSet};
+use super::roller_loop::RollerSet;
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
-use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant, STATE_LEN};
+use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant};
 use crate::speed::trig::sin_cos;
 
 /// How the fault's angular reference moves, resolved once at construction.
@@ -236,8 +239,14 @@ impl BearingModel {
     /// (cos, sin) of roller 1's angle γ = k·φ.
     #[inline(always)]
     pub(crate) fn roller_set_direction(&self, shaft: &ShaftState) -> (f64, f64) {
-        let (s, c) = sin_cos(self.roller_ratio * shaft.angle_rad);
+        let (s, c) = sin_cos(self.roller_set_angle_rad(shaft));
         (c, s)
+    }
+
+    /// Roller 1's angle γ = k·φ, rad.
+    #[inline(always)]
+    pub(crate) fn roller_set_angle_rad(&self, shaft: &ShaftState) -> f64 {
+        self.roller_ratio * shaft.angle_rad
     }
 
     /// The depth rule of `side` at this instant. `shaft_trig` is (cos φ, sin φ)
@@ -309,6 +318,7 @@ impl BearingModel {
     /// (cos φ, sin φ) if any term needs it, else zeros.
     #[inline(always)]
     pub(crate) fn shaft_trig(&self, shaft: &ShaftState) -> (f64, f64) {
+        // (`derivative_batch` takes the same sine and cosine for many instants.)
         if self.needs_shaft_trig {
             let (s, c) = sin_cos(shaft.angle_rad);
             (c, s)
@@ -319,17 +329,43 @@ impl BearingModel {
 
     /// Unbalance force on the shaft (x, y), N (Eq. 1).
     #[inline(always)]
-    fn unbalance_n(&self, t_s: f64, shaft: &ShaftState, shaft_trig: (f64, f64)) -> (f64, f64) {
+    pub(crate) fn unbalance_n(
+        &self,
+        t_s: f64,
+        shaft: &ShaftState,
+        shaft_trig: (f64, f64),
+    ) -> (f64, f64) {
+        let phase = match self.unbalance_phase_rad(t_s, shaft) {
+            Some(phase) => sin_cos(phase),
+            None => (0.0, 0.0),
+        };
+        self.unbalance_from(shaft, shaft_trig, phase)
+    }
+
+    /// The paper's unbalance phase ω·t, rad, where the unbalance term takes
+    /// it (Eq. 1 as printed, with an unbalance).
+    #[inline(always)]
+    pub(crate) fn unbalance_phase_rad(&self, t_s: f64, shaft: &ShaftState) -> Option<f64> {
+        let paper = self.rules.unbalance == Unbalance::PaperPhase;
+        (paper && self.unbalance_kg_m != 0.0).then_some(shaft.speed_rad_s * t_s)
+    }
+
+    /// [`Self::unbalance_n`] given (sin, cos) of [`Self::unbalance_phase_rad`]
+    /// (read only where that is `Some`).
+    #[inline(always)]
+    pub(crate) fn unbalance_from(
+        &self,
+        shaft: &ShaftState,
+        shaft_trig: (f64, f64),
+        (s, c): (f64, f64),
+    ) -> (f64, f64) {
         if self.unbalance_kg_m == 0.0 {
             return (0.0, 0.0);
         }
         let me = self.unbalance_kg_m;
         let w = shaft.speed_rad_s;
         match self.rules.unbalance {
-            Unbalance::PaperPhase => {
-                let (s, c) = sin_cos(w * t_s);
-                (me * w * w * c, me * w * w * s)
-            }
+            Unbalance::PaperPhase => (me * w * w * c, me * w * w * s),
             Unbalance::ExactAngle => {
                 let (c, s) = shaft_trig;
                 let a = shaft.accel_rad_s2;
@@ -347,256 +383,5 @@ fn roller_depth(sin_phase: f64, g: &FaultGeometry) -> DepthRule {
     let over = sin_phase > g.cos_half_arc || -sin_phase > g.cos_half_arc;
     DepthRule::FirstRoller {
         depth_m: if over { g.depth_m } else { 0.0 },
-    }
-}
-
-impl OdeSystem<STATE_LEN> for BearingModel {
-    #[inline]
-    fn rhs(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        self.on_fastest_path(Part::Full, t_s, y, dydt)
-    }
-
-    #[inline]
-    fn sample_rhs(&self, t_s: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        let part = match self.sampled {
-            SampledBearings::Both => Part::Full,
-            SampledBearings::RightOnly => Part::RightSample,
-        };
-        self.on_fastest_path(part, t_s, y, dydt)
-    }
-
-    fn has_switches(&self) -> bool {
-        self.has_fault_edges()
-    }
-
-    #[inline]
-    fn piece(&self, t_s: f64) -> u64 {
-        self.fault_edge_piece(t_s)
-    }
-}
-
-/// Which derivative a call computes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Part {
-    /// All 24 components (Eqs. 1–4).
-    Full,
-    /// [`SampledBearings::RightOnly`]'s three.
-    RightSample,
-}
-
-impl BearingModel {
-    /// The derivative `part` on this CPU's code path.
-    ///
-    /// The whole derivative is compiled once per code path of the roller
-    /// loop, so that the loop inlines into it: called across a
-    /// target-feature boundary it received its inputs through memory
-    /// written a scalar at a time and read a vector at a time, a
-    /// store-forwarding stall on every call. No path fuses a multiply and
-    /// an add (Rust never contracts), so all give the same bits.
-    #[inline(always)]
-    fn on_fastest_path(
-        &self,
-        part: Part,
-        t_s: f64,
-        y: &[f64; STATE_LEN],
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        match self.rollers.isa() {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
-            InstructionSet::Avx512 => unsafe { self.on_avx512(part, t_s, y, dydt) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
-            InstructionSet::Avx2 => unsafe { self.on_avx2(part, t_s, y, dydt) },
-            // SAFETY: the baseline runs on every CPU.
-            InstructionSet::Baseline => unsafe {
-                self.derivative(InstructionSet::Baseline, part, t_s, y, dydt)
-            },
-        }
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    unsafe fn on_avx512(
-        &self,
-        part: Part,
-        t_s: f64,
-        y: &[f64; STATE_LEN],
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        self.derivative(InstructionSet::Avx512, part, t_s, y, dydt)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn on_avx2(
-        &self,
-        part: Part,
-        t_s: f64,
-        y: &[f64; STATE_LEN],
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        self.derivative(InstructionSet::Avx2, part, t_s, y, dydt)
-    }
-
-    /// # Safety
-    /// The CPU must support `path`.
-    #[inline(always)]
-    unsafe fn derivative(
-        &self,
-        path: InstructionSet,
-        part: Part,
-        t_s: f64,
-        y: &[f64; STATE_LEN],
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        match part {
-            Part::Full => self.rhs_body(path, t_s, y, dydt),
-            Part::RightSample => self.right_sample_body(path, t_s, y, dydt),
-        }
-    }
-
-    /// Writes the accelerations of `side`'s outer ring (x, y) and resonator
-    /// (y) under the contact force `force_n` (Eq. 2's or Eq. 3's outer-ring
-    /// lines and Eq. 4), m/s², into their places in `dydt`: the one copy of
-    /// these equations both derivatives use.
-    #[inline(always)]
-    fn outer_accelerations(
-        &self,
-        side: Side,
-        y: &[f64; STATE_LEN],
-        force_n: (f64, f64),
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        let p = &self.params;
-        let (k2, c2) = (
-            p.rings.outer_ring_stiffness_n_per_m,
-            p.rings.outer_ring_damping_n_s_per_m,
-        );
-        let (kb, cb) = (
-            p.resonator.resonator_stiffness_n_per_m,
-            p.resonator.resonator_damping_n_s_per_m,
-        );
-        let (inv_m2, inv_mb) = (
-            self.inverse_mass_per_kg.outer_ring,
-            self.inverse_mass_per_kg.resonator,
-        );
-        let (co, f_out) = (self.cos_outer, self.outer_load_n);
-        let d = side.dofs();
-        let (x2, y2, yb) = (
-            y[d.outer_x.position()],
-            y[d.outer_y.position()],
-            y[d.resonator_y.position()],
-        );
-        let (vx2, vy2, vb) = (
-            y[d.outer_x.velocity()],
-            y[d.outer_y.velocity()],
-            y[d.resonator_y.velocity()],
-        );
-        let (fx, fy) = force_n;
-        dydt[d.outer_x.velocity()] = (-c2 * vx2 - k2 * x2 + fx * co) * inv_m2;
-        dydt[d.outer_y.velocity()] =
-            (-(c2 + cb) * vy2 - (k2 + kb) * y2 + kb * yb + cb * vb + fy * co + f_out) * inv_m2;
-        dydt[d.resonator_y.velocity()] = (-cb * (vb - vy2) - kb * (yb - y2)) * inv_mb;
-    }
-
-    /// [`SampledBearings::RightOnly`]: the right outer ring's and
-    /// resonator's accelerations, the same bits as [`Self::rhs_body`]'s: the
-    /// same [`Self::outer_accelerations`], and the right bearing is the first
-    /// of the pair, so its packed contacts and their lanes are the same
-    /// alone.
-    ///
-    /// # Safety
-    /// The CPU must support `path`.
-    #[inline(always)]
-    unsafe fn right_sample_body(
-        &self,
-        path: InstructionSet,
-        t_s: f64,
-        y: &[f64; STATE_LEN],
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        let shaft = self.speed.state(t_s);
-        let set = self.roller_set_direction(&shaft);
-        let trig = self.shaft_trig(&shaft);
-        let d = Side::Right.dofs();
-        let approach_m = (
-            y[d.inner_x.position()] - y[d.outer_x.position()],
-            y[d.inner_y.position()] - y[d.outer_y.position()],
-        );
-        let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
-        // SAFETY: the caller's contract.
-        let [force_r] =
-            bearing_forces(path, &self.rollers, &self.law, [&rule_r], set, [approach_m]);
-        dydt.fill(f64::NAN);
-        self.outer_accelerations(Side::Right, y, force_r, dydt);
-    }
-
-    /// Eqs. 1–4 with the contact forces of Eqs. 5–16, the roller loop on
-    /// `path`.
-    ///
-    /// # Safety
-    /// The CPU must support `path`.
-    #[inline(always)]
-    unsafe fn rhs_body(
-        &self,
-        path: InstructionSet,
-        t_s: f64,
-        y: &[f64; STATE_LEN],
-        dydt: &mut [f64; STATE_LEN],
-    ) {
-        let shaft = self.speed.state(t_s);
-        let set = self.roller_set_direction(&shaft);
-        let trig = self.shaft_trig(&shaft);
-        let (fx_u, fy_u) = self.unbalance_n(t_s, &shaft, trig);
-        // The outer rings and resonators are read by `outer_accelerations`.
-        let [xc, yc, xr1, yr1, xr2, yr2, _, xl1, yl1, xl2, yl2, _, vxc, vyc, vxr1, vyr1, _, _, _, vxl1, vyl1, _, _, _] =
-            *y;
-
-        let rule_r = self.depth_rule(Side::Right, &shaft, trig, set);
-        let rule_l = self.depth_rule(Side::Left, &shaft, trig, set);
-        // SAFETY: the caller's contract.
-        let [(fxr, fyr), (fxl, fyl)] = bearing_forces(
-            path,
-            &self.rollers,
-            &self.law,
-            [&rule_r, &rule_l],
-            set,
-            [(xr1 - xr2, yr1 - yr2), (xl1 - xl2, yl1 - yl2)],
-        );
-
-        let p = &self.params;
-        let (inv_mc, inv_m1) = (
-            self.inverse_mass_per_kg.shaft,
-            self.inverse_mass_per_kg.inner_ring,
-        );
-        let (k, c) = (
-            p.shaft.shaft_stiffness_n_per_m,
-            p.shaft.shaft_damping_n_s_per_m,
-        );
-        let (k1, c1) = (
-            p.rings.inner_ring_stiffness_n_per_m,
-            p.rings.inner_ring_damping_n_s_per_m,
-        );
-        let kr = self.ring_coupling_n_per_m;
-        let ci = self.cos_inner;
-        let f_in = self.inner_load_n;
-
-        dydt[..12].copy_from_slice(&y[12..]);
-        // Eq. 1: shaft centre.
-        dydt[12] = (-c * vxc - k * (xc - xr1) - k * (xc - xl1) + fx_u) * inv_mc;
-        dydt[13] =
-            (-c * vyc - k * (yc - yr1) - k * (yc - yl1) + fy_u) * inv_mc - p.load.gravity_m_per_s2;
-        // Eq. 2: right bearing, inner ring then outer ring.
-        dydt[14] = (-c1 * vxr1 - k1 * xr1 + kr * (xc - xr1) - fxr * ci) * inv_m1;
-        dydt[15] = (-c1 * vyr1 - k1 * yr1 + kr * (yc - yr1) - fyr * ci - f_in) * inv_m1;
-        // Eq. 2's outer ring and Eq. 4, first line: right resonator.
-        self.outer_accelerations(Side::Right, y, (fxr, fyr), dydt);
-        // Eq. 3: left bearing.
-        dydt[19] = (-c1 * vxl1 - k1 * xl1 + kr * (xc - xl1) - fxl * ci) * inv_m1;
-        dydt[20] = (-c1 * vyl1 - k1 * yl1 + kr * (yc - yl1) - fyl * ci - f_in) * inv_m1;
-        // Eq. 3's outer ring and Eq. 4, second line (its typo ẏ_rb → ẏ_lb
-        // corrected: the left resonator moves against the left ring).
-        self.outer_accelerations(Side::Left, y, (fxl, fyl), dydt);
     }
 }

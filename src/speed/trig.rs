@@ -35,8 +35,7 @@ const PIO2_3: f64 = 2.022_266_248_795_950_6e-21;
 /// |x| ≤ 1e5 (tested against `f64::sin_cos`).
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    // Written so that NaN takes the fallback too.
-    if x.is_nan() || x.abs() > MAX_REDUCED_RAD {
+    if takes_libm(x) {
         return x.sin_cos();
     }
     // Nearest quadrant; |x·2/π| < 2²⁰, so the cast is exact and cheap.
@@ -50,6 +49,48 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         2 => (-s, -c),
         _ => (-c, s),
     }
+}
+
+/// [`sin_cos`] of `L` angles at once, the same bits lane by lane.
+///
+/// Written as lane-wise loops without a branch, so that a caller compiled
+/// for AVX-512 or AVX2 gets vector instructions: the quadrant comes from
+/// `trunc` (exactly the integer [`sin_cos`] casts to, as an f64) and its
+/// residue mod 4 from `floor`, and the quadrant's swap and signs are
+/// selects. Lanes [`sin_cos`] would hand to libm (NaN, |x| > 1e5 rad) are
+/// redone by it afterwards.
+#[inline(always)]
+pub fn sin_cos_lanes<const L: usize>(x: &[f64; L]) -> ([f64; L], [f64; L]) {
+    let mut sin = [0.0; L];
+    let mut cos = [0.0; L];
+    let mut wild = false;
+    for l in 0..L {
+        let x = x[l];
+        wild |= takes_libm(x);
+        let nf = (x * FRAC_2_PI + if x >= 0.0 { 0.5 } else { -0.5 }).trunc();
+        let r = ((x - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_3;
+        let (s, c) = kernel(r);
+        // n mod 4, exactly (n & 3 for negative n too).
+        let q = nf - 4.0 * (nf * 0.25).floor();
+        let odd = q == 1.0 || q == 3.0;
+        let (s, c) = if odd { (c, s) } else { (s, c) };
+        sin[l] = if q >= 2.0 { -s } else { s };
+        cos[l] = if q == 1.0 || q == 2.0 { -c } else { c };
+    }
+    if wild {
+        for l in 0..L {
+            if takes_libm(x[l]) {
+                (sin[l], cos[l]) = x[l].sin_cos();
+            }
+        }
+    }
+    (sin, cos)
+}
+
+/// Whether [`sin_cos`] hands `x` to libm: NaN, or beyond the reduced range.
+#[inline(always)]
+fn takes_libm(x: f64) -> bool {
+    x.is_nan() || x.abs() > MAX_REDUCED_RAD
 }
 
 /// sin r and cos r for |r| ≤ π/4 (a little beyond is harmless).
@@ -128,6 +169,38 @@ mod tests {
             worst = worst.max((s - rs).abs()).max((c - rc).abs());
         }
         assert!(worst <= ABS_TOL, "worst difference {worst:e}");
+    }
+
+    #[test]
+    fn lanes_give_the_scalar_bits() {
+        // Quadrant boundaries, both signs, tiny, signed zeros and the
+        // fallback's inputs, mixed within each group of eight.
+        let mut xs = vec![0.0, -0.0, 1e-300, -1e-300, 1e5, -1e5, 1.0001e5, 1e7];
+        xs.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.3]);
+        for k in -40..=40 {
+            let edge = k as f64 * std::f64::consts::FRAC_PI_4;
+            xs.extend([edge, edge.next_up(), edge.next_down()]);
+        }
+        let mut x = -MAX_REDUCED_RAD;
+        while x <= MAX_REDUCED_RAD {
+            xs.push(x);
+            x += 2.0 * MAX_REDUCED_RAD / 2.0e5 * 1.000_000_7;
+        }
+        while xs.len() % 8 != 0 {
+            xs.push(0.5);
+        }
+        for group in xs.chunks_exact(8) {
+            let lanes: [f64; 8] = group.try_into().expect("eight");
+            let (s, c) = sin_cos_lanes(&lanes);
+            for (l, &x) in lanes.iter().enumerate() {
+                let (rs, rc) = sin_cos(x);
+                assert_eq!(
+                    (s[l].to_bits(), c[l].to_bits()),
+                    (rs.to_bits(), rc.to_bits()),
+                    "x = {x:e}"
+                );
+            }
+        }
     }
 
     #[test]

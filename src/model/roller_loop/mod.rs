@@ -31,10 +31,13 @@ use std::mem::MaybeUninit;
 use super::contact::{pow_10_9_normal, ContactLaw};
 use super::MAX_ROLLERS;
 
+pub(crate) use batch::{BatchForce, BatchLoad, BatchRace, BatchSide, BATCH};
+
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
+mod batch;
 #[cfg(test)]
 mod tests;
 

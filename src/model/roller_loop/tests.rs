@@ -50,7 +50,7 @@ const LAW: ContactLaw = ContactLaw {
 /// roller defect every third, the second healthy or with its own race fault
 /// (which, like a preload, can touch all rollers: approach beyond the
 /// clearance everywhere).
-fn loads() -> Vec<RollerLoad<2>> {
+pub(super) fn loads() -> Vec<RollerLoad<2>> {
     let mut out = Vec::new();
     for k in 0..200 {
         let angle = 0.0317 * k as f64;
@@ -137,8 +137,8 @@ fn a_bearing_out_of_contact_gives_exactly_zero() {
     assert_eq!(set.forces(&load), [(0.0, 0.0); 2]);
 }
 
-#[test]
-fn every_code_path_gives_the_same_bits() {
+/// The code paths this CPU runs, the baseline first.
+pub(super) fn code_paths() -> Vec<InstructionSet> {
     let mut paths = vec![InstructionSet::Baseline];
     #[cfg(target_arch = "x86_64")]
     {
@@ -149,6 +149,12 @@ fn every_code_path_gives_the_same_bits() {
             paths.push(InstructionSet::Avx512);
         }
     }
+    paths
+}
+
+#[test]
+fn every_code_path_gives_the_same_bits() {
+    let paths = code_paths();
     for count in [3, 17, 64] {
         let baseline = RollerSet::with_isa(count, InstructionSet::Baseline);
         for &isa in &paths[1..] {
