@@ -7,12 +7,14 @@
 
 use std::cell::RefCell;
 
-use axlebox::model::{BearingModel, Fault, FaultKind, ModelParams, SampledBearings, Side, Variant};
+mod model_support;
+
+use axlebox::model::{BearingModel, SampledBearings, Variant};
 use axlebox::solver::{
     integrate_sampled, Atol, Method, OdeSystem, Sample, SampleBatch, DEFAULT_RUNAWAY_BOUND,
     SAMPLE_BATCH,
 };
-use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
+use model_support::{eq25_model, FAULT_SETUPS};
 
 /// The paper's output rate, Hz (Sec. 3.3).
 const FS_HZ: f64 = 512_000.0;
@@ -96,25 +98,8 @@ fn record<S: OdeSystem<24>>(system: &S, y0: [f64; 24]) -> Vec<(usize, u64, [u64;
 #[test]
 fn batched_samples_give_the_one_at_a_time_bits() {
     for variant in Variant::BOTH {
-        for (kind, bearing) in [
-            (FaultKind::Outer, Side::Right),
-            (FaultKind::Inner, Side::Right),
-            (FaultKind::Roller, Side::Right),
-            (FaultKind::Outer, Side::Left),
-            (FaultKind::None, Side::Right),
-        ] {
-            let mut fault = match kind {
-                FaultKind::None => Fault::healthy(),
-                _ => Fault::new(kind, 1e-3),
-            };
-            fault.bearing = bearing;
-            let model = BearingModel::new(
-                ModelParams::crh_axlebox(),
-                fault,
-                variant,
-                SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
-            )
-            .expect("model");
+        for (kind, bearing) in FAULT_SETUPS {
+            let model = eq25_model(variant, kind, bearing);
             let y0 = model.equilibrium(T0_S).expect("equilibrium");
             for sampled in [SampledBearings::Both, SampledBearings::RightOnly] {
                 let model = model.clone().with_sampled_bearings(sampled);

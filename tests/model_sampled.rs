@@ -3,14 +3,16 @@
 //! right-hand side for the channels it keeps, and NaN for the rest, and a
 //! whole simulation's right-bearing channels do not change with it.
 
+mod model_support;
+
 use axlebox::model::{
-    BearingModel, Dof, Fault, FaultKind, ModelParams, SampledBearings, Side, Variant, STATE_LEN,
-    VELOCITY_OFFSET,
+    BearingModel, Dof, FaultKind, SampledBearings, Side, Variant, STATE_LEN, VELOCITY_OFFSET,
 };
 use axlebox::simulation::{channel_index, Simulation, SimulationSpec};
 use axlebox::solver::{Method, OdeSystem};
-use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile, SpeedSpec};
+use axlebox::speed::SpeedSpec;
 use indicatif::ProgressBar;
+use model_support::{eq25_model, FAULT_SETUPS};
 
 /// The acceleration components the right-only sample keeps: the right
 /// outer ring's x and y and the right resonator's y.
@@ -43,26 +45,8 @@ fn perturbed(m: &BearingModel, t_s: f64, k: usize) -> [f64; STATE_LEN] {
 #[test]
 fn right_only_samples_keep_the_full_bits() {
     for variant in Variant::BOTH {
-        for (kind, bearing) in [
-            (FaultKind::Outer, Side::Right),
-            (FaultKind::Inner, Side::Right),
-            (FaultKind::Roller, Side::Right),
-            (FaultKind::Outer, Side::Left),
-            (FaultKind::None, Side::Right),
-        ] {
-            let mut fault = if kind == FaultKind::None {
-                Fault::healthy()
-            } else {
-                Fault::new(kind, 1e-3)
-            };
-            fault.bearing = bearing;
-            let full = BearingModel::new(
-                ModelParams::crh_axlebox(),
-                fault,
-                variant,
-                SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
-            )
-            .expect("model");
+        for (kind, bearing) in FAULT_SETUPS {
+            let full = eq25_model(variant, kind, bearing);
             let right = full
                 .clone()
                 .with_sampled_bearings(SampledBearings::RightOnly);

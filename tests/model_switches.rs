@@ -3,9 +3,11 @@
 //! force jumps, for every fault kind under both variants, so a step the
 //! solver ends on a switch never holds part of the other side.
 
-use axlebox::model::{BearingModel, Fault, FaultKind, ModelParams, Side, Variant, STATE_LEN};
+mod model_support;
+
+use axlebox::model::{BearingModel, FaultKind, Side, Variant, STATE_LEN};
 use axlebox::solver::OdeSystem;
-use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
+use model_support::eq25_model;
 
 /// Inner ring pushed down onto the outer ring by this much, m: deeper than
 /// a 1 mm fault's 11 µm drop, so a roller in the lower half stays in
@@ -32,16 +34,6 @@ const EDGE_JUMP_M_S2: f64 = 1.0;
 /// the same side of an edge, as a fraction of the edge's jump.
 const SMOOTH_FRACTION: f64 = 1e-6;
 
-fn model(kind: FaultKind, variant: Variant) -> BearingModel {
-    BearingModel::new(
-        ModelParams::crh_axlebox(),
-        Fault::new(kind, 1e-3),
-        variant,
-        SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
-    )
-    .expect("model")
-}
-
 /// Adjacent doubles (lo, hi) with piece(lo) = piece(`t_a`) ≠ piece(hi).
 fn bracket(m: &BearingModel, t_a: f64, t_b: f64) -> (f64, f64) {
     let p = m.piece(t_a);
@@ -63,9 +55,12 @@ fn bracket(m: &BearingModel, t_a: f64, t_b: f64) -> (f64, f64) {
 #[test]
 fn only_a_faulty_bearing_has_switches() {
     for variant in Variant::BOTH {
-        assert!(!model(FaultKind::None, variant).has_switches());
+        assert!(!eq25_model(variant, FaultKind::None, Side::Right).has_switches());
         for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
-            assert!(model(kind, variant).has_switches(), "{kind:?}");
+            assert!(
+                eq25_model(variant, kind, Side::Right).has_switches(),
+                "{kind:?}"
+            );
         }
     }
 }
@@ -75,7 +70,7 @@ fn the_piece_changes_exactly_where_the_contact_force_jumps() {
     let a_y = Side::Right.dofs().outer_y.velocity();
     for variant in Variant::BOTH {
         for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
-            let m = model(kind, variant);
+            let m = eq25_model(variant, kind, Side::Right);
             // 2 s into Eq. 25: the shaft turns at ~1000 rpm.
             let t0_s = 2.0;
             let mut y = m.equilibrium(t0_s).expect("equilibrium");

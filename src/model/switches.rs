@@ -27,10 +27,9 @@ impl BearingModel {
     /// at every trial step, and a fault arc is narrower than the roller
     /// pitch, so the other rollers are too far off for rounding to matter.
     pub(crate) fn fault_edge_piece(&self, t_s: f64) -> u64 {
-        let shaft = self.speed().state(t_s);
-        let set = self.roller_set_direction(&shaft);
-        let trig = self.shaft_trig(&shaft);
-        let rule = self.depth_rule(self.fault().bearing, &shaft, trig, set);
+        let at = self.instant(t_s);
+        let (shaft, set) = (at.shaft, at.set);
+        let rule = at.rule(self.fault().bearing);
         match rule {
             DepthRule::Healthy => 0,
             DepthRule::FirstRoller { depth_m } => u64::from(depth_m != 0.0),
@@ -51,7 +50,7 @@ impl BearingModel {
                 };
                 match self.race_centre_rad(&shaft) {
                     Some(centre_rad) if 2 * reach + 1 < n => {
-                        let offset = (centre_rad - self.roller_ratio * shaft.angle_rad) / pitch_rad;
+                        let offset = (centre_rad - self.roller_set_angle_rad(&shaft)) / pitch_rad;
                         // Rounded as `speed::trig` rounds its quadrant and
                         // wrapped in integers (`round` and f64's remainder
                         // are libm calls).
@@ -74,11 +73,9 @@ mod tests {
 
     /// Every roller tested: the oracle of the windowed mask.
     fn full_mask(m: &BearingModel, t_s: f64) -> u64 {
-        let shaft = m.speed().state(t_s);
-        let set = m.roller_set_direction(&shaft);
-        let trig = m.shaft_trig(&shaft);
-        let rule = m.depth_rule(m.fault().bearing, &shaft, trig, set);
-        let (race, _) = rule.drops();
+        let at = m.instant(t_s);
+        let set = at.set;
+        let (race, _) = at.rule(m.fault().bearing).drops();
         (0..m.rollers.count).fold(0, |mask, i| {
             let (c, s) = m.rollers.direction(i, set.0, set.1);
             mask | (u64::from(race.covers(c, s)) << i)

@@ -9,7 +9,7 @@
 //! ([`super::OdeSystem::sample_rhs_batch`]). The sink still sees every
 //! sample once, in index order.
 
-use super::sampled::Sample;
+use super::sampled::{Sample, Tally};
 use super::{OdeSystem, SolverError};
 
 /// Samples per batch: one AVX-512 vector of f64, two AVX2 vectors.
@@ -99,24 +99,26 @@ impl<const N: usize> PendingSamples<N> {
         self.batch.len == SAMPLE_BATCH
     }
 
-    /// Evaluates the pending samples' derivatives and hands them to the
-    /// sink, in order; returns the number evaluated.
+    /// Evaluates the pending samples' derivatives (counted in `tally`) and
+    /// hands them to the sink, in order.
     #[inline(always)]
     pub(crate) fn flush<S, F, E>(
         &mut self,
         system: &S,
         on_sample: &mut F,
-    ) -> Result<u64, SolverError<E>>
+        tally: &mut Tally,
+    ) -> Result<(), SolverError<E>>
     where
         S: OdeSystem<N>,
         F: FnMut(Sample<'_, N>) -> Result<(), E>,
     {
         let len = self.batch.len;
         if len == 0 {
-            return Ok(0);
+            return Ok(());
         }
         self.batch.pad();
         system.sample_rhs_batch(&mut self.batch);
+        tally.evals(len as u64);
         self.batch.len = 0;
         for i in 0..len {
             on_sample(Sample {
@@ -127,6 +129,6 @@ impl<const N: usize> PendingSamples<N> {
             })
             .map_err(SolverError::Sink)?;
         }
-        Ok(len as u64)
+        Ok(())
     }
 }

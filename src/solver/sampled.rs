@@ -375,8 +375,7 @@ where
             }
             if t_s == t_b {
                 // The samples before it go out first, in order.
-                let evals = pending.flush(system, &mut on_sample)?;
-                tally.evals(evals);
+                pending.flush(system, &mut on_sample, tally)?;
                 let (y_b, f_b) = stepper.end();
                 on_sample(Sample {
                     index: k,
@@ -388,16 +387,14 @@ where
             } else {
                 stepper.interpolate(t_s, pending.push(k, t_s));
                 if pending.is_full() {
-                    let evals = pending.flush(system, &mut on_sample)?;
-                    tally.evals(evals);
+                    pending.flush(system, &mut on_sample, tally)?;
                 }
             }
             k += 1;
             t_s = grid.time(k);
         }
         if k == grid.n_samples {
-            let evals = pending.flush(system, &mut on_sample)?;
-            tally.evals(evals);
+            pending.flush(system, &mut on_sample, tally)?;
             return Ok(());
         }
         // Pending samples wait across the step: their states are already

@@ -39,10 +39,8 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         return x.sin_cos();
     }
     // Nearest quadrant; |x·2/π| < 2²⁰, so the cast is exact and cheap.
-    let n = (x * FRAC_2_PI + if x >= 0.0 { 0.5 } else { -0.5 }) as i64;
-    let nf = n as f64;
-    let r = ((x - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_3;
-    let (s, c) = kernel(r);
+    let n = quadrant_rounding(x) as i64;
+    let (s, c) = kernel(reduced(x, n as f64));
     match n & 3 {
         0 => (s, c),
         1 => (c, -s),
@@ -53,8 +51,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 
 /// [`sin_cos`] of `L` angles at once, the same bits lane by lane.
 ///
-/// Written as lane-wise loops without a branch, so that a caller compiled
-/// for AVX-512 or AVX2 gets vector instructions: the quadrant comes from
+/// Written as lane-wise loops with no branch inside a lane, so that a
+/// caller compiled for AVX-512 or AVX2 gets vector instructions: the
+/// quadrant comes from
 /// `trunc` (exactly the integer [`sin_cos`] casts to, as an f64) and its
 /// residue mod 4 from `floor`, and the quadrant's swap and signs are
 /// selects. Lanes [`sin_cos`] would hand to libm (NaN, |x| > 1e5 rad) are
@@ -67,9 +66,8 @@ pub fn sin_cos_lanes<const L: usize>(x: &[f64; L]) -> ([f64; L], [f64; L]) {
     for l in 0..L {
         let x = x[l];
         wild |= takes_libm(x);
-        let nf = (x * FRAC_2_PI + if x >= 0.0 { 0.5 } else { -0.5 }).trunc();
-        let r = ((x - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_3;
-        let (s, c) = kernel(r);
+        let nf = quadrant_rounding(x).trunc();
+        let (s, c) = kernel(reduced(x, nf));
         // n mod 4, exactly (n & 3 for negative n too).
         let q = nf - 4.0 * (nf * 0.25).floor();
         let odd = q == 1.0 || q == 3.0;
@@ -85,6 +83,19 @@ pub fn sin_cos_lanes<const L: usize>(x: &[f64; L]) -> ([f64; L], [f64; L]) {
         }
     }
     (sin, cos)
+}
+
+/// x·2/π moved half a quadrant away from zero: truncated, the nearest
+/// quadrant n.
+#[inline(always)]
+fn quadrant_rounding(x: f64) -> f64 {
+    x * FRAC_2_PI + if x >= 0.0 { 0.5 } else { -0.5 }
+}
+
+/// x − n·π/2 by the three-part Cody–Waite reduction.
+#[inline(always)]
+fn reduced(x: f64, nf: f64) -> f64 {
+    ((x - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_3
 }
 
 /// Whether [`sin_cos`] hands `x` to libm: NaN, or beyond the reduced range.

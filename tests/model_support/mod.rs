@@ -1,7 +1,9 @@
 //! Shared by the `model_*` integration tests.
 #![allow(dead_code)]
 
+use axlebox::model::{BearingModel, Fault, FaultKind, ModelParams, Side, Variant};
 use axlebox::solver::OdeSystem;
+use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 
 /// TEST ORACLE: classical fourth-order Runge–Kutta with a fixed step, written
 /// out plainly here so the model's tests do not depend on `solver`.
@@ -47,4 +49,35 @@ pub fn perturbed(y: &[f64; 24], dx_m: f64, dv_m_per_s: f64) -> [f64; 24] {
         out[12 + i] += dv_m_per_s * ((i + 1) as f64).cos();
     }
     out
+}
+
+/// Fault width of Sec. 3.3's cases, L0 = 1 mm, m.
+pub const FAULT_WIDTH_M: f64 = 1e-3;
+
+/// The fault set-ups the per-sample tests cover: each kind on the right
+/// bearing (the one the cases analyse), an outer fault on the left, and a
+/// healthy pair.
+pub const FAULT_SETUPS: [(FaultKind, Side); 5] = [
+    (FaultKind::Outer, Side::Right),
+    (FaultKind::Inner, Side::Right),
+    (FaultKind::Roller, Side::Right),
+    (FaultKind::Outer, Side::Left),
+    (FaultKind::None, Side::Right),
+];
+
+/// The paper's bearing under Eq. 25 as printed, with a [`FAULT_WIDTH_M`]
+/// fault of `kind` on `bearing` (none for [`FaultKind::None`]).
+pub fn eq25_model(variant: Variant, kind: FaultKind, bearing: Side) -> BearingModel {
+    let mut fault = match kind {
+        FaultKind::None => Fault::healthy(),
+        _ => Fault::new(kind, FAULT_WIDTH_M),
+    };
+    fault.bearing = bearing;
+    BearingModel::new(
+        ModelParams::crh_axlebox(),
+        fault,
+        variant,
+        SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
+    )
+    .expect("preset model")
 }

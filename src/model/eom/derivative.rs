@@ -77,12 +77,23 @@ pub(super) enum Call<'a> {
 /// motion, roller 1's direction, (cos φ, sin φ) where needed, and each
 /// bearing's depth rule.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Instant {
+pub(crate) struct Instant {
     pub shaft: ShaftState,
     pub set: (f64, f64),
     pub trig: (f64, f64),
     pub rule_r: DepthRule,
     pub rule_l: DepthRule,
+}
+
+impl Instant {
+    /// The depth rule of `side`.
+    #[inline(always)]
+    pub fn rule(&self, side: Side) -> DepthRule {
+        match side {
+            Side::Right => self.rule_r,
+            Side::Left => self.rule_l,
+        }
+    }
 }
 
 impl BearingModel {
@@ -183,9 +194,10 @@ impl BearingModel {
         }
     }
 
-    /// The shared terms at `t_s`.
+    /// The shared terms at `t_s`: the one computation of them that the
+    /// derivative and the fault-edge label (`switches.rs`) both use.
     #[inline(always)]
-    pub(super) fn instant(&self, t_s: f64) -> Instant {
+    pub(crate) fn instant(&self, t_s: f64) -> Instant {
         let shaft = self.speed.state(t_s);
         let set = self.roller_set_direction(&shaft);
         let trig = self.shaft_trig(&shaft);

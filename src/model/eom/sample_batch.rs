@@ -154,11 +154,7 @@ impl BearingModel {
             load.direction[0][l] = at.set.0;
             load.direction[1][l] = at.set.1;
             for (side, &which) in load.sides.iter_mut().zip(&sides) {
-                let rule = match which {
-                    Side::Right => at.rule_r,
-                    Side::Left => at.rule_l,
-                };
-                let (race, first_roller_depth_m) = rule.drops();
+                let (race, first_roller_depth_m) = at.rule(which).drops();
                 let (dx, dy) = approach_m(which, &batch.y[l]);
                 side.approach_m[0][l] = dx;
                 side.approach_m[1][l] = dy;
