@@ -7,17 +7,18 @@
 
 use std::arch::x86_64::*;
 
-use super::{quad_total, range_mask, Pack, RollerLoad, RollerSet, LANES};
+use super::{quad_total, Pack, RollerLoad, RollerSet, LANES};
 use crate::model::contact::{
     ESTIMATE_BIAS_HI, ESTIMATE_LOW_BITS, ESTIMATE_ONE_HI, SERIES, SERIES_STEPS, TWO_52, TWO_52_BITS,
 };
 
 /// Σ P_i (cos θ_i, sin θ_i) of each bearing.
 ///
-/// AVX2 has no compress instruction, so the touching rollers are packed
-/// lane by lane (without a branch: each entry is written, and the length
-/// moves on only if it touches); the deflections before and the power
-/// after are four-lane vectors.
+/// AVX2 has no compress instruction, so the touching rollers of each
+/// four-lane vector are moved to its front by a lane permutation looked up
+/// from the touch mask ([`COMPRESS`]), the whole vector is stored at the
+/// end of the list, and the length moves on by the count that touch. The
+/// deflections before and the power after are four-lane vectors.
 ///
 /// # Safety
 /// The CPU must support AVX2.
@@ -44,6 +45,7 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
     let cos_set = _mm256_set1_pd(load.direction.0);
     let sin_set = _mm256_set1_pd(load.direction.1);
     let clearance = _mm256_set1_pd(load.law.clearance_m);
+    let min_normal = _mm256_set1_pd(f64::MIN_POSITIVE);
     for (b, side) in load.sides.iter().enumerate() {
         let dx = _mm256_set1_pd(side.approach_m.0);
         let dy = _mm256_set1_pd(side.approach_m.1);
@@ -69,19 +71,17 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
             let along = _mm256_add_pd(_mm256_mul_pd(c, fault_c), _mm256_mul_pd(s, fault_s));
             let over = _mm256_cmp_pd::<_CMP_GT_OQ>(along, threshold);
             delta = _mm256_sub_pd(delta, _mm256_and_pd(over, depth));
-            let (mut d, mut cs, mut ss) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-            // SAFETY: each array holds exactly one vector.
-            _mm256_storeu_pd(d.as_mut_ptr(), delta);
-            _mm256_storeu_pd(cs.as_mut_ptr(), c);
-            _mm256_storeu_pd(ss.as_mut_ptr(), s);
-            for ((d, c), s) in d.into_iter().zip(cs).zip(ss) {
-                let at = pack.len;
-                // SAFETY: at < S·padded ≤ PACK_LEN.
-                pack.ptr(0, at).write(d);
-                pack.ptr(1, at).write(c);
-                pack.ptr(2, at).write(s);
-                pack.len += usize::from(d >= f64::MIN_POSITIVE);
-            }
+            let touches = _mm256_cmp_pd::<_CMP_GE_OQ>(delta, min_normal);
+            let bits = _mm256_movemask_pd(touches) as usize;
+            // SAFETY: `bits` < 16, the table's length.
+            let order = _mm256_loadu_si256(COMPRESS.get_unchecked(bits).as_ptr().cast());
+            let at = pack.len;
+            // SAFETY (all three stores): at + 4 ≤ S·padded < PACK_LEN.
+            _mm256_storeu_pd(pack.ptr(0, at), compress(delta, order));
+            _mm256_storeu_pd(pack.ptr(1, at), compress(c, order));
+            _mm256_storeu_pd(pack.ptr(2, at), compress(s, order));
+            // A table, not `count_ones`: POPCNT is not among AVX2's features.
+            pack.len += usize::from(TOUCHING[bits]);
         }
         pack.ends[b] = pack.len;
     }
@@ -100,13 +100,13 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
             let delta = _mm256_loadu_pd(pack.ptr(0, at));
             let c = _mm256_loadu_pd(pack.ptr(1, at));
             let s = _mm256_loadu_pd(pack.ptr(2, at));
-            let valid = lane_mask(range_mask(0, pack.len, j) >> (4 * half));
+            let valid = lanes_within(0, pack.len, at);
             let safe = _mm256_blendv_pd(one, delta, valid);
             let p = _mm256_and_pd(_mm256_mul_pd(stiffness, pow_10_9(safe)), valid);
             let (px, py) = (_mm256_mul_pd(p, c), _mm256_mul_pd(p, s));
             let mut lo = 0;
             for (b, acc) in acc.iter_mut().enumerate() {
-                let mine = lane_mask(range_mask(lo, pack.ends[b], j) >> (4 * half));
+                let mine = lanes_within(lo, pack.ends[b], at);
                 acc[half][0] = _mm256_add_pd(acc[half][0], _mm256_and_pd(mine, px));
                 acc[half][1] = _mm256_add_pd(acc[half][1], _mm256_and_pd(mine, py));
                 lo = pack.ends[b];
@@ -123,11 +123,48 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
     out
 }
 
-/// All-ones in the lanes of the low four bits of `bits`.
+/// All-ones in the lanes l (0–3) with `lo` ≤ `at` + l < `hi`: the four-lane
+/// [`range_mask`](super::range_mask), compared in vector lanes (building
+/// the mask from its bits one lane at a time cost 5 % of a replication).
 #[inline(always)]
-unsafe fn lane_mask(bits: u8) -> __m256d {
-    let bit = |l: u8| if bits & (1 << l) != 0 { -1i64 } else { 0 };
-    _mm256_castsi256_pd(_mm256_set_epi64x(bit(3), bit(2), bit(1), bit(0)))
+unsafe fn lanes_within(lo: usize, hi: usize, at: usize) -> __m256d {
+    // Indices are below PACK_LEN, far inside i64.
+    let index = _mm256_add_epi64(_mm256_set1_epi64x(at as i64), _mm256_set_epi64x(3, 2, 1, 0));
+    let below_hi = _mm256_cmpgt_epi64(_mm256_set1_epi64x(hi as i64), index);
+    let below_lo = _mm256_cmpgt_epi64(_mm256_set1_epi64x(lo as i64), index);
+    _mm256_castsi256_pd(_mm256_andnot_si256(below_lo, below_hi))
+}
+
+/// For each 4-bit mask of touching lanes, the 32-bit lane order that moves
+/// those f64 lanes, in order, to the front (the rest is don't-care): AVX2's
+/// stand-in for AVX-512's compress.
+const COMPRESS: [[i32; 8]; 16] = compress_table();
+
+/// The number of set bits of each 4-bit touch mask.
+const TOUCHING: [u8; 16] = [0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4];
+
+const fn compress_table() -> [[i32; 8]; 16] {
+    let mut table = [[0; 8]; 16];
+    let mut bits = 0;
+    while bits < 16 {
+        let (mut lane, mut to) = (0, 0);
+        while lane < 4 {
+            if bits & (1 << lane) != 0 {
+                table[bits][2 * to] = 2 * lane as i32;
+                table[bits][2 * to + 1] = 2 * lane as i32 + 1;
+                to += 1;
+            }
+            lane += 1;
+        }
+        bits += 1;
+    }
+    table
+}
+
+/// The lanes of `v` in the order `order` (from [`COMPRESS`]).
+#[inline(always)]
+unsafe fn compress(v: __m256d, order: __m256i) -> __m256d {
+    _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), order))
 }
 
 /// `lane_total` of lanes 0–3 (`lo`) and 4–7 (`hi`).
