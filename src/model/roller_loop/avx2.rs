@@ -87,32 +87,19 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
     }
     pack.zero_tail();
 
-    let stiffness = _mm256_set1_pd(load.law.stiffness_n_per_m_10_9);
-    let one = _mm256_set1_pd(1.0);
     // Lanes 0–3 and 4–7 of each eight-entry group, accumulated apart so
     // that their sums match the eight lanes of the other paths.
     let mut acc = [[[_mm256_setzero_pd(); 2]; 2]; S];
     let mut j = 0;
-    while j < pack.len {
-        for half in 0..2 {
-            let at = j + 4 * half;
-            // SAFETY: at < len + LANES, all written.
-            let delta = _mm256_loadu_pd(pack.ptr(0, at));
-            let c = _mm256_loadu_pd(pack.ptr(1, at));
-            let s = _mm256_loadu_pd(pack.ptr(2, at));
-            let valid = lanes_within(0, pack.len, at);
-            let safe = _mm256_blendv_pd(one, delta, valid);
-            let p = _mm256_and_pd(_mm256_mul_pd(stiffness, pow_10_9(safe)), valid);
-            let (px, py) = (_mm256_mul_pd(p, c), _mm256_mul_pd(p, s));
-            let mut lo = 0;
-            for (b, acc) in acc.iter_mut().enumerate() {
-                let mine = lanes_within(lo, pack.ends[b], at);
-                acc[half][0] = _mm256_add_pd(acc[half][0], _mm256_and_pd(mine, px));
-                acc[half][1] = _mm256_add_pd(acc[half][1], _mm256_and_pd(mine, py));
-                lo = pack.ends[b];
-            }
-        }
-        j += LANES;
+    // Two groups at a time while there are two: the power is one long chain
+    // of dependent multiplies, and four independent chains side by side
+    // keep the multipliers busy where two leave them waiting on latency.
+    while j + LANES < pack.len {
+        accumulate::<4, S>(&mut pack, load, j, &mut acc);
+        j += 2 * LANES;
+    }
+    if j < pack.len {
+        accumulate::<2, S>(&mut pack, load, j, &mut acc);
     }
     // A loop, not `map`: a closure is compiled without the caller's target
     // features, and its intrinsics would not inline.
@@ -121,6 +108,45 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
         *o = (total(lo[0], hi[0]), total(lo[1], hi[1]));
     }
     out
+}
+
+/// Adds the loads of the `V` four-lane vectors of packed entries from `j`
+/// (a whole number of eight-entry groups) into each bearing's
+/// accumulators: vector v goes into half v mod 2, in order, so every lane
+/// sums its entries in the same order as the one-group-at-a-time paths.
+#[inline(always)]
+unsafe fn accumulate<const V: usize, const S: usize>(
+    pack: &mut Pack,
+    load: &RollerLoad<S>,
+    j: usize,
+    acc: &mut [[[__m256d; 2]; 2]; S],
+) {
+    let stiffness = _mm256_set1_pd(load.law.stiffness_n_per_m_10_9);
+    let one = _mm256_set1_pd(1.0);
+    let (mut delta, mut c, mut s, mut valid) = ([one; V], [one; V], [one; V], [one; V]);
+    for v in 0..V {
+        let at = j + 4 * v;
+        // SAFETY: at < len + LANES, all written (zero_tail).
+        delta[v] = _mm256_loadu_pd(pack.ptr(0, at));
+        c[v] = _mm256_loadu_pd(pack.ptr(1, at));
+        s[v] = _mm256_loadu_pd(pack.ptr(2, at));
+        valid[v] = lanes_within(0, pack.len, at);
+        delta[v] = _mm256_blendv_pd(one, delta[v], valid[v]);
+    }
+    let power = pow_10_9(delta);
+    for v in 0..V {
+        let at = j + 4 * v;
+        let p = _mm256_and_pd(_mm256_mul_pd(stiffness, power[v]), valid[v]);
+        let (px, py) = (_mm256_mul_pd(p, c[v]), _mm256_mul_pd(p, s[v]));
+        let mut lo = 0;
+        for (b, acc) in acc.iter_mut().enumerate() {
+            let mine = lanes_within(lo, pack.ends[b], at);
+            let half = &mut acc[v % 2];
+            half[0] = _mm256_add_pd(half[0], _mm256_and_pd(mine, px));
+            half[1] = _mm256_add_pd(half[1], _mm256_and_pd(mine, py));
+            lo = pack.ends[b];
+        }
+    }
 }
 
 /// All-ones in the lanes l (0–3) with `lo` ≤ `at` + l < `hi`: the four-lane
@@ -176,28 +202,31 @@ unsafe fn total(lo: __m256d, hi: __m256d) -> f64 {
     quad_total(&q)
 }
 
-/// `pow_10_9_normal` on four lanes.
+/// `pow_10_9_normal` on `V` vectors of four lanes, step by step across the
+/// vectors so that their chains interleave.
 #[inline(always)]
-unsafe fn pow_10_9(delta: __m256d) -> __m256d {
+unsafe fn pow_10_9<const V: usize>(delta: [__m256d; V]) -> [__m256d; V] {
     const LOW_BITS: i32 = ESTIMATE_LOW_BITS as i32;
     let two_52 = _mm256_set1_pd(TWO_52);
     let two_52_bits = _mm256_set1_epi64x(TWO_52_BITS as i64);
     let one_hi = _mm256_set1_pd(ESTIMATE_ONE_HI);
-    let bits = _mm256_srli_epi64::<LOW_BITS>(_mm256_castpd_si256(delta));
-    let hi = _mm256_sub_pd(
-        _mm256_castsi256_pd(_mm256_or_si256(bits, two_52_bits)),
-        two_52,
-    );
-    let scaled = _mm256_mul_pd(_mm256_sub_pd(hi, one_hi), _mm256_set1_pd(1.0 / 9.0));
-    let z_hi = _mm256_sub_pd(
-        _mm256_sub_pd(one_hi, scaled),
-        _mm256_set1_pd(ESTIMATE_BIAS_HI),
-    );
-    let z_bits = _mm256_sub_epi64(
-        _mm256_castpd_si256(_mm256_add_pd(z_hi, two_52)),
-        two_52_bits,
-    );
-    let mut z = _mm256_castsi256_pd(_mm256_slli_epi64::<LOW_BITS>(z_bits));
+    let ninth = _mm256_set1_pd(1.0 / 9.0);
+    let bias = _mm256_set1_pd(ESTIMATE_BIAS_HI);
+    let mut z = [two_52; V];
+    for v in 0..V {
+        let bits = _mm256_srli_epi64::<LOW_BITS>(_mm256_castpd_si256(delta[v]));
+        let hi = _mm256_sub_pd(
+            _mm256_castsi256_pd(_mm256_or_si256(bits, two_52_bits)),
+            two_52,
+        );
+        let scaled = _mm256_mul_pd(_mm256_sub_pd(hi, one_hi), ninth);
+        let z_hi = _mm256_sub_pd(_mm256_sub_pd(one_hi, scaled), bias);
+        let z_bits = _mm256_sub_epi64(
+            _mm256_castpd_si256(_mm256_add_pd(z_hi, two_52)),
+            two_52_bits,
+        );
+        z[v] = _mm256_castsi256_pd(_mm256_slli_epi64::<LOW_BITS>(z_bits));
+    }
     let one = _mm256_set1_pd(1.0);
     let [c1, c2, c3, c4, c5] = [
         _mm256_set1_pd(SERIES[0]),
@@ -207,20 +236,28 @@ unsafe fn pow_10_9(delta: __m256d) -> __m256d {
         _mm256_set1_pd(SERIES[4]),
     ];
     for _ in 0..SERIES_STEPS {
-        let dz = _mm256_mul_pd(delta, z);
-        let z2 = _mm256_mul_pd(z, z);
-        let z4 = _mm256_mul_pd(z2, z2);
-        let z8 = _mm256_mul_pd(z4, z4);
-        let eps = _mm256_sub_pd(one, _mm256_mul_pd(dz, z8));
-        let e2 = _mm256_mul_pd(eps, eps);
-        let e4 = _mm256_mul_pd(e2, e2);
-        let a = _mm256_mul_pd(c1, eps);
-        let b = _mm256_add_pd(c2, _mm256_mul_pd(c3, eps));
-        let d = _mm256_add_pd(c4, _mm256_mul_pd(c5, eps));
-        let s_minus_1 = _mm256_add_pd(_mm256_add_pd(a, _mm256_mul_pd(e2, b)), _mm256_mul_pd(e4, d));
-        z = _mm256_add_pd(z, _mm256_mul_pd(z, s_minus_1));
+        for v in 0..V {
+            let z = &mut z[v];
+            let dz = _mm256_mul_pd(delta[v], *z);
+            let z2 = _mm256_mul_pd(*z, *z);
+            let z4 = _mm256_mul_pd(z2, z2);
+            let z8 = _mm256_mul_pd(z4, z4);
+            let eps = _mm256_sub_pd(one, _mm256_mul_pd(dz, z8));
+            let e2 = _mm256_mul_pd(eps, eps);
+            let e4 = _mm256_mul_pd(e2, e2);
+            let a = _mm256_mul_pd(c1, eps);
+            let b = _mm256_add_pd(c2, _mm256_mul_pd(c3, eps));
+            let d = _mm256_add_pd(c4, _mm256_mul_pd(c5, eps));
+            let s_minus_1 =
+                _mm256_add_pd(_mm256_add_pd(a, _mm256_mul_pd(e2, b)), _mm256_mul_pd(e4, d));
+            *z = _mm256_add_pd(*z, _mm256_mul_pd(*z, s_minus_1));
+        }
     }
-    let z2 = _mm256_mul_pd(z, z);
-    let z4 = _mm256_mul_pd(z2, z2);
-    _mm256_mul_pd(delta, _mm256_mul_pd(delta, _mm256_mul_pd(z4, z4)))
+    let mut out = z;
+    for v in 0..V {
+        let z2 = _mm256_mul_pd(z[v], z[v]);
+        let z4 = _mm256_mul_pd(z2, z2);
+        out[v] = _mm256_mul_pd(delta[v], _mm256_mul_pd(delta[v], _mm256_mul_pd(z4, z4)));
+    }
+    out
 }
