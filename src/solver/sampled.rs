@@ -271,6 +271,11 @@ where
         // SAFETY: the CPU reports AVX-512F.
         return unsafe { integrate_avx512(system, method, y0, t0_s, fs_hz, n_samples, on_sample) };
     }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU reports AVX2.
+        return unsafe { integrate_avx2(system, method, y0, t0_s, fs_hz, n_samples, on_sample) };
+    }
     integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
 }
 
@@ -284,6 +289,29 @@ where
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn integrate_avx512<S, const N: usize, F, E>(
+    system: &S,
+    method: &Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
+    on_sample: F,
+) -> Result<Stats, SolverError<E>>
+where
+    S: OdeSystem<N>,
+    F: FnMut(Sample<'_, N>) -> Result<(), E>,
+{
+    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+}
+
+/// [`integrate_sampled`] compiled for AVX2 (four-lane vectors; no FMA, so
+/// again the baseline's bits), for CPUs without AVX-512F.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn integrate_avx2<S, const N: usize, F, E>(
     system: &S,
     method: &Method,
     y0: [f64; N],
