@@ -55,9 +55,11 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
         let threshold = _mm256_set1_pd(side.race.cos_half_arc);
         let depth = _mm256_set1_pd(side.race.depth_m);
         let mut j = 0;
-        while j + 4 <= set.padded {
-            // SAFETY (all four loads): j + 4 ≤ padded ≤ MAX_ROLLERS, the
-            // arrays' length.
+        while j < set.count {
+            // SAFETY (all four loads): j < count, so j + 4 ≤ padded (a
+            // multiple of 8, hence of 4) ≤ MAX_ROLLERS, the arrays' length.
+            // The padding lanes past the last whole vector of four are
+            // skipped: they never touch.
             let oc = _mm256_loadu_pd(set.offset_cos.as_ptr().add(j));
             let os = _mm256_loadu_pd(set.offset_sin.as_ptr().add(j));
             let gap = _mm256_loadu_pd(set.gap_m.as_ptr().add(j));
