@@ -327,21 +327,6 @@ impl BearingModel {
         }
     }
 
-    /// Unbalance force on the shaft (x, y), N (Eq. 1).
-    #[inline(always)]
-    pub(crate) fn unbalance_n(
-        &self,
-        t_s: f64,
-        shaft: &ShaftState,
-        shaft_trig: (f64, f64),
-    ) -> (f64, f64) {
-        let phase = match self.unbalance_phase_rad(t_s, shaft) {
-            Some(phase) => sin_cos(phase),
-            None => (0.0, 0.0),
-        };
-        self.unbalance_from(shaft, shaft_trig, phase)
-    }
-
     /// The paper's unbalance phase ω·t, rad, where the unbalance term takes
     /// it (Eq. 1 as printed, with an unbalance).
     #[inline(always)]
@@ -350,8 +335,8 @@ impl BearingModel {
         (paper && self.unbalance_kg_m != 0.0).then_some(shaft.speed_rad_s * t_s)
     }
 
-    /// [`Self::unbalance_n`] given (sin, cos) of [`Self::unbalance_phase_rad`]
-    /// (read only where that is `Some`).
+    /// Unbalance force on the shaft (x, y), N (Eq. 1), given (sin, cos) of
+    /// [`Self::unbalance_phase_rad`] (read only where that is `Some`).
     #[inline(always)]
     pub(crate) fn unbalance_from(
         &self,

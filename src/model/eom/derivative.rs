@@ -2,6 +2,7 @@
 //! contact of Eqs. 5–16), compiled once per code path of the roller loop.
 
 use crate::solver::{OdeSystem, SampleBatch};
+use crate::speed::trig::sin_cos_lanes;
 use crate::speed::ShaftState;
 
 use super::super::contact::{bearing_forces, DepthRule};
@@ -161,7 +162,7 @@ impl BearingModel {
         y: &[f64; STATE_LEN],
         dydt: &mut [f64; STATE_LEN],
     ) {
-        let at = self.instant(t_s);
+        let (at, phase) = self.instant_with_phase(t_s);
         match part {
             Part::Full => {
                 // SAFETY: the caller's contract.
@@ -173,7 +174,7 @@ impl BearingModel {
                     at.set,
                     [approach_m(Side::Right, y), approach_m(Side::Left, y)],
                 );
-                let unbalance_n = self.unbalance_n(t_s, &at.shaft, at.trig);
+                let unbalance_n = self.unbalance_from(&at.shaft, at.trig, phase);
                 self.assemble_full(y, [force_r, force_l], unbalance_n, dydt);
             }
             Part::RightSample => {
@@ -198,10 +199,37 @@ impl BearingModel {
     /// derivative and the fault-edge label (`switches.rs`) both use.
     #[inline(always)]
     pub(crate) fn instant(&self, t_s: f64) -> Instant {
+        self.instant_with_phase(t_s).0
+    }
+
+    /// [`Self::instant`], and (sin, cos) of the paper's unbalance phase
+    /// ([`Self::unbalance_phase_rad`]; zeros where it has none).
+    ///
+    /// The roller set's, the shaft's and the phase's sines are one
+    /// four-lane [`sin_cos_lanes`], the scalar `sin_cos`'s bits lane by
+    /// lane: the three are independent, and the vector costs what one of
+    /// them did (they were an eighth of a step's derivative).
+    #[inline(always)]
+    pub(crate) fn instant_with_phase(&self, t_s: f64) -> (Instant, (f64, f64)) {
         let shaft = self.speed.state(t_s);
-        let set = self.roller_set_direction(&shaft);
-        let trig = self.shaft_trig(&shaft);
-        self.instant_from(shaft, set, trig)
+        let phase_rad = self.unbalance_phase_rad(t_s, &shaft);
+        let angles_rad = [
+            self.roller_set_angle_rad(&shaft),
+            shaft.angle_rad,
+            phase_rad.unwrap_or(0.0),
+            0.0,
+        ];
+        let (sin, cos) = sin_cos_lanes(&angles_rad);
+        let trig = if self.needs_shaft_trig {
+            (cos[1], sin[1])
+        } else {
+            (0.0, 0.0)
+        };
+        let phase = match phase_rad {
+            Some(_) => (sin[2], cos[2]),
+            None => (0.0, 0.0),
+        };
+        (self.instant_from(shaft, (cos[0], sin[0]), trig), phase)
     }
 
     /// [`Instant`] from the shaft's motion, roller 1's direction and

@@ -103,7 +103,7 @@ impl BearingModel {
         at
     }
 
-    /// [`BearingModel::unbalance_n`] at each instant, the paper's phase
+    /// [`BearingModel::unbalance_from`] at each instant, the paper's phase
     /// sines across the samples.
     #[inline(always)]
     fn batch_unbalance(&self, t_s: &[f64; BATCH], at: &[Instant; BATCH]) -> [(f64, f64); BATCH] {
