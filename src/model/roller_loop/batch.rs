@@ -108,22 +108,22 @@ impl RollerSet {
         let mut entry = 0;
         for (side, out) in load.sides.iter().zip(out.iter_mut()) {
             let mut acc = [[[0.0; BATCH]; 2]; LANES];
+            // Touching rollers wait in pairs, and a pair's powers run as one
+            // loop of 2·BATCH lanes: the power is a long chain of dependent
+            // multiplies, and the compiler interleaves the vectors of one
+            // loop, so four chains keep the multipliers busy where two left
+            // them waiting. Roller r of the pair is lanes r·BATCH.. .
+            let mut held = Held::default();
+            let mut count_held = 0;
             for i in 0..self.count {
-                let mut delta = [0.0; BATCH];
-                let mut c = [0.0; BATCH];
-                let mut s = [0.0; BATCH];
+                let at = count_held * BATCH;
                 let mut touching = 0;
                 for l in 0..BATCH {
-                    (c[l], s[l]) = self.direction(i, cos_set[l], sin_set[l]);
-                    delta[l] = deflection(
-                        &side.lane(l),
-                        &load.law,
-                        c[l],
-                        s[l],
-                        self.gap_m[i],
-                        self.first[i],
-                    );
-                    touching += usize::from(delta[l] >= f64::MIN_POSITIVE);
+                    let (c, s) = self.direction(i, cos_set[l], sin_set[l]);
+                    let delta =
+                        deflection(&side.lane(l), &load.law, c, s, self.gap_m[i], self.first[i]);
+                    (held.delta[at + l], held.cos[at + l], held.sin[at + l]) = (delta, c, s);
+                    touching += usize::from(delta >= f64::MIN_POSITIVE);
                 }
                 if touching == 0 {
                     continue;
@@ -131,13 +131,14 @@ impl RollerSet {
                 if touching != BATCH {
                     return None;
                 }
-                let [acc_x, acc_y] = &mut acc[entry % LANES];
-                entry += 1;
-                for l in 0..BATCH {
-                    let p = stiffness * pow_10_9_normal(delta[l]);
-                    acc_x[l] += p * c[l];
-                    acc_y[l] += p * s[l];
+                count_held += 1;
+                if count_held == 2 {
+                    held.add_loads(2, stiffness, &mut acc, &mut entry);
+                    count_held = 0;
                 }
+            }
+            if count_held == 1 {
+                held.add_loads(1, stiffness, &mut acc, &mut entry);
             }
             for (axis, out) in out.iter_mut().enumerate() {
                 for (l, out) in out.iter_mut().enumerate() {
@@ -150,6 +151,50 @@ impl RollerSet {
             }
         }
         Some(out)
+    }
+}
+
+/// Deflection, cos and sin of up to two touching rollers at every sample
+/// of a batch, roller r in lanes r·[`BATCH`]...
+#[derive(Default)]
+struct Held {
+    delta: [f64; 2 * BATCH],
+    cos: [f64; 2 * BATCH],
+    sin: [f64; 2 * BATCH],
+}
+
+impl Held {
+    /// Adds the loads of the first `rollers` (1 or 2) held rollers into the
+    /// accumulators, the next packed entries from `entry` on: entry k into
+    /// accumulator k mod [`LANES`], in order, as the single-instant loop.
+    #[inline(always)]
+    fn add_loads(
+        &self,
+        rollers: usize,
+        stiffness: f64,
+        acc: &mut [[[f64; BATCH]; 2]; LANES],
+        entry: &mut usize,
+    ) {
+        let mut power = [0.0; 2 * BATCH];
+        if rollers == 2 {
+            for (p, &d) in power.iter_mut().zip(&self.delta) {
+                *p = pow_10_9_normal(d);
+            }
+        } else {
+            for (p, &d) in power.iter_mut().zip(&self.delta).take(BATCH) {
+                *p = pow_10_9_normal(d);
+            }
+        }
+        for r in 0..rollers {
+            let [acc_x, acc_y] = &mut acc[*entry % LANES];
+            *entry += 1;
+            for l in 0..BATCH {
+                let k = r * BATCH + l;
+                let p = stiffness * power[k];
+                acc_x[l] += p * self.cos[k];
+                acc_y[l] += p * self.sin[k];
+            }
+        }
     }
 }
 
