@@ -11,7 +11,7 @@
 //! the continuous variant uses sin(0.8π (t − 2.5)), which is back at 1600 rpm
 //! at t = 5 s. After 7.5 s the shaft is at rest.
 
-use super::trig::sin_cos;
+use super::trig::{sin_cos, sin_cos_lanes};
 
 /// Which reading of Eq. 25.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -84,6 +84,52 @@ impl Eq25 {
     /// (rpm, rpm/s, ∫ rpm dt in rpm·s) at `t`.
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        // The portable sin_cos: the RHS evaluates this at every stage, and
+        // libm's last bit depends on the CPU.
+        let sin_cos = if in_middle(t) {
+            sin_cos(self.middle_argument(t))
+        } else {
+            (0.0, 0.0)
+        };
+        self.eval_given(t, sin_cos)
+    }
+
+    /// [`Self::eval`] at `L` times, the same bits lane by lane: when any
+    /// lane is in the middle stage, the sines are one [`sin_cos_lanes`]
+    /// (the output samples of a batch, a few µs apart, nearly always share
+    /// a stage).
+    #[inline(always)]
+    pub fn eval_lanes<const L: usize>(&self, t: &[f64; L]) -> [(f64, f64, f64); L] {
+        let mut argument = [0.0; L];
+        let mut any_middle = false;
+        for l in 0..L {
+            argument[l] = self.middle_argument(t[l]);
+            any_middle |= in_middle(t[l]);
+        }
+        let (sin, cos) = if any_middle {
+            sin_cos_lanes(&argument)
+        } else {
+            ([0.0; L], [0.0; L])
+        };
+        // A loop, not `map`: a closure is compiled without the caller's
+        // target features.
+        let mut out = [(0.0, 0.0, 0.0); L];
+        for l in 0..L {
+            out[l] = self.eval_given(t[l], (sin[l], cos[l]));
+        }
+        out
+    }
+
+    /// The middle stage's sine argument k·(t − 2.5), rad.
+    #[inline(always)]
+    fn middle_argument(&self, t: f64) -> f64 {
+        self.k * (t - STAGE2_START_S)
+    }
+
+    /// [`Self::eval`] given (sin, cos) of [`Self::middle_argument`] (read
+    /// only in the middle stage).
+    #[inline(always)]
+    fn eval_given(&self, t: f64, (s, c): (f64, f64)) -> (f64, f64, f64) {
         if t <= RAMP_START_S {
             (0.0, 0.0, 0.0)
         } else if t <= STAGE2_START_S {
@@ -91,9 +137,6 @@ impl Eq25 {
             (RAMP_RPM_PER_S * t, RAMP_RPM_PER_S, area)
         } else if t <= STAGE3_START_S {
             let u = t - STAGE2_START_S;
-            // The portable sin_cos: the RHS evaluates this at every stage, and
-            // libm's last bit depends on the CPU.
-            let (s, c) = sin_cos(self.k * u);
             let rpm = MID_MEAN_RPM + MID_AMPLITUDE_RPM * s;
             let accel = MID_AMPLITUDE_RPM * self.k * c;
             let area = self.area_at_2_5 + MID_MEAN_RPM * u + MID_AMPLITUDE_RPM / self.k * (1.0 - c);
@@ -105,4 +148,10 @@ impl Eq25 {
             (0.0, 0.0, self.area_at_7_5)
         }
     }
+}
+
+/// Whether `t` is in the middle (sinusoidal) stage, 2.5 < t ≤ 5 s.
+#[inline(always)]
+fn in_middle(t: f64) -> bool {
+    t > STAGE2_START_S && t <= STAGE3_START_S
 }

@@ -34,6 +34,19 @@ pub struct ShaftState {
     pub angle_rad: f64,
 }
 
+impl ShaftState {
+    /// From (rpm, rpm/s, ∫ rpm dt in rpm·s), the profiles' own units.
+    #[inline(always)]
+    fn from_rpm((rpm, rpm_per_s, rpm_s): (f64, f64, f64)) -> Self {
+        Self {
+            speed_rad_s: rpm * RAD_S_PER_RPM,
+            accel_rad_s2: rpm_per_s * RAD_S_PER_RPM,
+            // rpm·s is revolutions·60; the factor is the same.
+            angle_rad: rpm_s * RAD_S_PER_RPM,
+        }
+    }
+}
+
 /// A speed profile the simulator and the analysis can evaluate anywhere.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SpeedProfile {
@@ -53,19 +66,36 @@ impl SpeedProfile {
     /// Speed, acceleration and angle at `t_s` (seconds from the start).
     #[inline]
     pub fn state(&self, t_s: f64) -> ShaftState {
-        let (rpm, rpm_per_s, rpm_s) = match self {
+        ShaftState::from_rpm(match self {
             SpeedProfile::Constant { speed_rpm } => (*speed_rpm, 0.0, speed_rpm * t_s),
             SpeedProfile::Eq25(p) => p.eval(t_s),
             SpeedProfile::Polynomial(p) => p.eval(t_s),
             SpeedProfile::Tabulated(p) => p.eval(t_s),
             SpeedProfile::Sinusoid(p) => p.eval(t_s),
-        };
-        ShaftState {
-            speed_rad_s: rpm * RAD_S_PER_RPM,
-            accel_rad_s2: rpm_per_s * RAD_S_PER_RPM,
-            // rpm·s is revolutions·60; the factor is the same.
-            angle_rad: rpm_s * RAD_S_PER_RPM,
+        })
+    }
+
+    /// [`Self::state`] at `L` times, the same bits lane by lane (Eq. 25's
+    /// sines taken across the lanes).
+    #[inline(always)]
+    pub fn states<const L: usize>(&self, t_s: &[f64; L]) -> [ShaftState; L] {
+        let mut out = [ShaftState::from_rpm((0.0, 0.0, 0.0)); L];
+        // Loops, not `map`: a closure is compiled without the caller's
+        // target features.
+        match self {
+            SpeedProfile::Eq25(p) => {
+                let rpm = p.eval_lanes(t_s);
+                for l in 0..L {
+                    out[l] = ShaftState::from_rpm(rpm[l]);
+                }
+            }
+            _ => {
+                for l in 0..L {
+                    out[l] = self.state(t_s[l]);
+                }
+            }
         }
+        out
     }
 
     /// Shaft speed at `t_s`, rpm.

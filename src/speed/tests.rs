@@ -221,3 +221,36 @@ fn polynomial_below_zero_is_rejected_or_held_at_rest() {
     assert!((p.revolutions(3.0) - 20.0).abs() < 1e-12);
     assert!((p.speed_rpm(2.0) - 600.0).abs() < 1e-12);
 }
+
+#[test]
+fn states_across_lanes_give_each_times_own_bits() {
+    // Groups of eight that straddle every Eq. 25 boundary (0.2, 2.5, 5 and
+    // 7.5 s), lie inside a stage, or mix stages; plus a profile without a
+    // lane form, which goes time by time.
+    let mut times: Vec<f64> = Vec::new();
+    for edge in [0.2, 2.5, 5.0, 7.5] {
+        for k in -4..4 {
+            times.push(edge + k as f64 * 1e-6);
+        }
+        times.extend([edge.next_down(), edge, edge.next_up(), edge - 0.3]);
+        times.extend([edge + 0.3, 0.0, 3.7, 9.0]);
+    }
+    times.extend((0..64).map(|i| 2.6 + i as f64 * 1.953_125e-6));
+    let profiles = [
+        SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
+        SpeedProfile::Eq25(Eq25::new(Eq25Variant::Continuous)),
+        SpeedProfile::Constant { speed_rpm: 1234.5 },
+    ];
+    for p in &profiles {
+        for group in times.chunks_exact(8) {
+            let t: [f64; 8] = group.try_into().expect("eight");
+            let lanes = p.states(&t);
+            for (l, &t_s) in t.iter().enumerate() {
+                let one = p.state(t_s);
+                let bits =
+                    |s: &ShaftState| [s.speed_rad_s, s.accel_rad_s2, s.angle_rad].map(f64::to_bits);
+                assert_eq!(bits(&lanes[l]), bits(&one), "{p:?} at t = {t_s} s");
+            }
+        }
+    }
+}

@@ -70,13 +70,10 @@ impl BearingModel {
     /// are its padding: copies of the last.)
     #[inline(always)]
     fn batch_instants(&self, t_s: &[f64; BATCH]) -> [Instant; BATCH] {
-        let mut shaft = [self.speed.state(t_s[0]); BATCH];
+        let shaft = self.speed.states(t_s);
         let mut set_rad = [0.0; BATCH];
         let mut shaft_rad = [0.0; BATCH];
         for l in 0..BATCH {
-            if l > 0 {
-                shaft[l] = self.speed.state(t_s[l]);
-            }
             set_rad[l] = self.roller_set_angle_rad(&shaft[l]);
             shaft_rad[l] = shaft[l].angle_rad;
         }
