@@ -175,11 +175,12 @@ const fn compress_table() -> [[i32; 8]; 16] {
     let mut table = [[0; 8]; 16];
     let mut bits = 0;
     while bits < 16 {
-        let (mut lane, mut to) = (0, 0);
+        let (mut lane, mut to): (i32, usize) = (0, 0);
         while lane < 4 {
             if bits & (1 << lane) != 0 {
-                table[bits][2 * to] = 2 * lane as i32;
-                table[bits][2 * to + 1] = 2 * lane as i32 + 1;
+                // f64 lane `lane` is 32-bit lanes 2·lane and 2·lane + 1.
+                table[bits][2 * to] = 2 * lane;
+                table[bits][2 * to + 1] = 2 * lane + 1;
                 to += 1;
             }
             lane += 1;
@@ -262,4 +263,32 @@ unsafe fn pow_10_9<const V: usize>(delta: [__m256d; V]) -> [__m256d; V] {
         out[v] = _mm256_mul_pd(delta[v], _mm256_mul_pd(delta[v], _mm256_mul_pd(z4, z4)));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_compress_table_moves_each_masks_lanes_to_the_front_in_order() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("skipped: this CPU has no AVX2");
+            return;
+        }
+        for bits in 0..16usize {
+            let kept: Vec<f64> = (0..4)
+                .filter(|l| bits & (1 << l) != 0)
+                .map(|l| 10.0 + l as f64)
+                .collect();
+            let mut out = [0.0; 4];
+            // SAFETY: the CPU reports AVX2; `out` holds one vector.
+            unsafe {
+                let v = _mm256_set_pd(13.0, 12.0, 11.0, 10.0);
+                let order = _mm256_loadu_si256(COMPRESS[bits].as_ptr().cast());
+                _mm256_storeu_pd(out.as_mut_ptr(), compress(v, order));
+            }
+            assert_eq!(&out[..kept.len()], &kept[..], "mask {bits:04b}");
+            assert_eq!(usize::from(TOUCHING[bits]), kept.len(), "mask {bits:04b}");
+        }
+    }
 }
