@@ -9,7 +9,8 @@
 //! ([`super::OdeSystem::sample_rhs_batch`]). The sink still sees every
 //! sample once, in index order.
 
-use super::sampled::{Sample, Tally};
+use super::sampled::Sample;
+use super::stats::Tally;
 use super::{OdeSystem, SolverError};
 
 /// Samples per batch: one AVX-512 vector of f64, two AVX2 vectors.

@@ -12,9 +12,11 @@
 //!   (1986) 135–150 (dense output, see [`super::dense`]).
 
 use super::dense::Dopri5Dense;
+use super::grid::Grid;
 use super::initial_step::initial_step;
 use super::method::DopriParams;
-use super::sampled::{check_state, Grid, Stepper, Tally};
+use super::sampled::{check_state, Stepper};
+use super::stats::Tally;
 use super::switch::{locate, Switch};
 use super::{OdeSystem, SolverError};
 

@@ -5,7 +5,7 @@
 //!   Equations I*, 2nd ed., Springer 1993, Sec. II.4 ("Starting step size").
 
 use super::method::DopriParams;
-use super::sampled::Tally;
+use super::stats::Tally;
 use super::OdeSystem;
 
 /// HNW's starting step size (Sec. II.4): 1 % of the scaled ratio |y|/|f|,

@@ -24,10 +24,12 @@ mod batch;
 mod dense;
 mod dopri5;
 mod error;
+mod grid;
 mod initial_step;
 mod method;
 mod rk4;
 mod sampled;
+mod stats;
 mod switch;
 mod system;
 
@@ -39,5 +41,6 @@ pub use method::{
     Atol, Method, DEFAULT_RK4_STEP_S, DEFAULT_RUNAWAY_BOUND, MIN_RTOL, PAPER_SIMULATION_RATE_HZ,
 };
 pub use rk4::rk4_step;
-pub use sampled::{integrate_sampled, Sample, Stats};
+pub use sampled::{integrate_sampled, Sample};
+pub use stats::Stats;
 pub use system::OdeSystem;

@@ -6,7 +6,9 @@
 //!   Table 1.2 (left: "the" Runge–Kutta method).
 
 use super::dense::hermite_cubic;
-use super::sampled::{check_state, Grid, Stepper, Tally, SNAP_FRACTION};
+use super::grid::{Grid, SNAP_FRACTION};
+use super::sampled::{check_state, Stepper};
+use super::stats::Tally;
 use super::{OdeSystem, SolverError};
 
 /// One RK4 step of length `h_s` from (`t_s`, `y`), given `k1` = f(t_s, y).

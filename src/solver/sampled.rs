@@ -3,16 +3,11 @@
 
 use super::batch::PendingSamples;
 use super::dopri5::Dopri5Stepper;
+use super::grid::Grid;
 use super::method::{check_dopri, check_rk4_step, check_runaway, Method};
 use super::rk4::Rk4Stepper;
+use super::stats::{Stats, Tally};
 use super::{OdeSystem, SolverError};
-
-/// Largest distance, as a fraction of the step, by which a step end is moved
-/// onto a sample time. Sample times t₀ + k/fs and RK4 nodes t₀ + j·h that
-/// coincide in exact arithmetic differ by a few ulps in floating point;
-/// moving the step end by ≤ 1 ppm of a step makes them identical, so the
-/// sample reuses the step's end state and derivative, at no cost in accuracy.
-pub(crate) const SNAP_FRACTION: f64 = 1e-6;
 
 /// One output sample.
 #[derive(Debug, Clone, Copy)]
@@ -29,150 +24,6 @@ pub struct Sample<'a, const N: usize> {
     /// components its sink reads), possibly through
     /// [`OdeSystem::sample_rhs_batch`].
     pub dydt: &'a [f64; N],
-}
-
-/// What an integration cost.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Stats {
-    /// Accepted steps.
-    pub steps: u64,
-    /// Rejected trial steps (error too large or a non-finite trial state).
-    pub rejected: u64,
-    /// Right-hand-side evaluations, all included (steps, rejected trials,
-    /// the initial-step estimate and per-sample derivatives).
-    pub rhs_evals: u64,
-    /// Shortest accepted step, s (0 when no step was taken).
-    pub min_step_s: f64,
-    /// Longest accepted step, s (0 when no step was taken).
-    pub max_step_s: f64,
-    /// Mean accepted step, s (0 when no step was taken).
-    pub mean_step_s: f64,
-}
-
-/// Running totals behind [`Stats`].
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Tally {
-    steps: u64,
-    rejected: u64,
-    rhs_evals: u64,
-    min_step_s: f64,
-    max_step_s: f64,
-    span_s: f64,
-}
-
-impl Tally {
-    fn new() -> Self {
-        Tally {
-            steps: 0,
-            rejected: 0,
-            rhs_evals: 0,
-            min_step_s: f64::INFINITY,
-            max_step_s: 0.0,
-            span_s: 0.0,
-        }
-    }
-
-    /// An accepted step of length `h_s` that cost `evals` evaluations.
-    #[inline]
-    pub(crate) fn accept(&mut self, h_s: f64, evals: u64) {
-        self.steps += 1;
-        self.rhs_evals += evals;
-        self.min_step_s = self.min_step_s.min(h_s);
-        self.max_step_s = self.max_step_s.max(h_s);
-        self.span_s += h_s;
-    }
-
-    /// A rejected trial that cost `evals` evaluations.
-    #[inline]
-    pub(crate) fn reject(&mut self, evals: u64) {
-        self.rejected += 1;
-        self.rhs_evals += evals;
-    }
-
-    /// Evaluations outside any step.
-    #[inline]
-    pub(crate) fn evals(&mut self, evals: u64) {
-        self.rhs_evals += evals;
-    }
-
-    fn stats(&self) -> Stats {
-        let any = self.steps > 0;
-        Stats {
-            steps: self.steps,
-            rejected: self.rejected,
-            rhs_evals: self.rhs_evals,
-            min_step_s: if any { self.min_step_s } else { 0.0 },
-            max_step_s: self.max_step_s,
-            mean_step_s: if any {
-                self.span_s / self.steps as f64
-            } else {
-                0.0
-            },
-        }
-    }
-}
-
-/// The output times t₀ + k/fs, k = 0..n.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Grid {
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
-    t_last_s: f64,
-}
-
-impl Grid {
-    fn new<E>(t0_s: f64, fs_hz: f64, n_samples: usize) -> Result<Self, SolverError<E>> {
-        if !t0_s.is_finite() {
-            return Err(SolverError::invalid(
-                "t0_s",
-                format!("must be finite (got {t0_s})"),
-            ));
-        }
-        if !(fs_hz > 0.0 && fs_hz.is_finite()) {
-            return Err(SolverError::invalid(
-                "fs_hz",
-                format!("must be positive and finite (got {fs_hz} Hz)"),
-            ));
-        }
-        let grid = Grid {
-            t0_s,
-            fs_hz,
-            n_samples,
-            t_last_s: t0_s,
-        };
-        Ok(Grid {
-            t_last_s: grid.time(n_samples.saturating_sub(1)),
-            ..grid
-        })
-    }
-
-    /// Sample time k, computed afresh (never accumulated).
-    #[inline]
-    pub(crate) fn time(&self, k: usize) -> f64 {
-        self.t0_s + k as f64 / self.fs_hz
-    }
-
-    /// The end of a step from `t_a` that would end at `t_b`: the last sample
-    /// time if `t_b` is within `stretch`·h of it or beyond it, else the
-    /// nearest sample time if within [`SNAP_FRACTION`]·h, else `t_b`.
-    #[inline]
-    pub(crate) fn step_end(&self, t_a: f64, t_b: f64, stretch: f64) -> f64 {
-        let h = t_b - t_a;
-        if t_b + stretch * h >= self.t_last_s {
-            return self.t_last_s;
-        }
-        // Nearest index by truncation of x + ½ (x > 0 here: t_b > t_a ≥ t₀);
-        // `round` is a libm call on baseline x86-64, this one instruction.
-        let k = ((t_b - self.t0_s) * self.fs_hz + 0.5) as usize;
-        if k < self.n_samples {
-            let t_k = self.time(k);
-            if t_k > t_a && (t_k - t_b).abs() <= SNAP_FRACTION * h {
-                return t_k;
-            }
-        }
-        t_b
-    }
 }
 
 /// An integrator seen step by step: the current accepted step [t_a, t_b],
