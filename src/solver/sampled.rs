@@ -130,53 +130,49 @@ where
     integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
 }
 
-/// [`integrate_sampled`] compiled for AVX-512F: the stage sums, error norm
-/// and interpolant over the 24 states then run as 512-bit vectors (the
-/// baseline gives two-lane SSE2). Element-wise operations and the same
-/// in-order sums, so the same bits as the baseline.
-///
-/// # Safety
-/// The CPU must support AVX-512F.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn integrate_avx512<S, const N: usize, F, E>(
-    system: &S,
-    method: &Method,
-    y0: [f64; N],
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
-    on_sample: F,
-) -> Result<Stats, SolverError<E>>
-where
-    S: OdeSystem<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
-    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+/// Defines `$name`, [`integrate_sampled`]'s body compiled with the target
+/// feature `$feature` (one copy per feature, so the stage sums, error norm
+/// and interpolant over the states run in that feature's vectors).
+macro_rules! compiled_for {
+    ($(#[$doc:meta])* $name:ident, $feature:literal) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        #[doc = concat!("The CPU must support ", $feature, ".")]
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = $feature)]
+        unsafe fn $name<S, const N: usize, F, E>(
+            system: &S,
+            method: &Method,
+            y0: [f64; N],
+            t0_s: f64,
+            fs_hz: f64,
+            n_samples: usize,
+            on_sample: F,
+        ) -> Result<Stats, SolverError<E>>
+        where
+            S: OdeSystem<N>,
+            F: FnMut(Sample<'_, N>) -> Result<(), E>,
+        {
+            integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+        }
+    };
 }
 
-/// [`integrate_sampled`] compiled for AVX2 (four-lane vectors; no FMA, so
-/// again the baseline's bits), for CPUs without AVX-512F.
-///
-/// # Safety
-/// The CPU must support AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn integrate_avx2<S, const N: usize, F, E>(
-    system: &S,
-    method: &Method,
-    y0: [f64; N],
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
-    on_sample: F,
-) -> Result<Stats, SolverError<E>>
-where
-    S: OdeSystem<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
-    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
-}
+compiled_for!(
+    /// [`integrate_sampled`] compiled for AVX-512F: 512-bit vectors over the
+    /// 24 states (the baseline gives two-lane SSE2). Element-wise operations
+    /// and the same in-order sums, so the same bits as the baseline.
+    integrate_avx512,
+    "avx512f"
+);
+
+compiled_for!(
+    /// [`integrate_sampled`] compiled for AVX2 (four-lane vectors; no FMA,
+    /// so again the baseline's bits), for CPUs without AVX-512F.
+    integrate_avx2,
+    "avx2"
+);
 
 /// The body of [`integrate_sampled`], inlined (with the steppers and the
 /// sample loop) into each compiled copy.

@@ -82,7 +82,6 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
             _mm256_storeu_pd(pack.ptr(0, at), compress(delta, order));
             _mm256_storeu_pd(pack.ptr(1, at), compress(c, order));
             _mm256_storeu_pd(pack.ptr(2, at), compress(s, order));
-            // A table, not `count_ones`: POPCNT is not among AVX2's features.
             pack.len += usize::from(TOUCHING[bits]);
         }
         pack.ends[b] = pack.len;
@@ -168,8 +167,17 @@ unsafe fn lanes_within(lo: usize, hi: usize, at: usize) -> __m256d {
 /// stand-in for AVX-512's compress.
 const COMPRESS: [[i32; 8]; 16] = compress_table();
 
-/// The number of set bits of each 4-bit touch mask.
-const TOUCHING: [u8; 16] = [0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4];
+/// The number of set bits of each 4-bit touch mask (a table, not
+/// `count_ones` at run time: POPCNT is not among AVX2's features).
+const TOUCHING: [u8; 16] = {
+    let mut table = [0; 16];
+    let mut bits = 0;
+    while bits < 16 {
+        table[bits] = (bits as u32).count_ones() as u8;
+        bits += 1;
+    }
+    table
+};
 
 const fn compress_table() -> [[i32; 8]; 16] {
     let mut table = [[0; 8]; 16];

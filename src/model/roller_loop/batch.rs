@@ -133,12 +133,12 @@ impl RollerSet {
                 }
                 count_held += 1;
                 if count_held == 2 {
-                    held.add_loads(2, stiffness, &mut acc, &mut entry);
+                    held.add_loads::<2>(stiffness, &mut acc, &mut entry);
                     count_held = 0;
                 }
             }
             if count_held == 1 {
-                held.add_loads(1, stiffness, &mut acc, &mut entry);
+                held.add_loads::<1>(stiffness, &mut acc, &mut entry);
             }
             for (axis, out) in out.iter_mut().enumerate() {
                 for (l, out) in out.iter_mut().enumerate() {
@@ -164,28 +164,22 @@ struct Held {
 }
 
 impl Held {
-    /// Adds the loads of the first `rollers` (1 or 2) held rollers into the
+    /// Adds the loads of the first `R` (1 or 2) held rollers into the
     /// accumulators, the next packed entries from `entry` on: entry k into
     /// accumulator k mod [`LANES`], in order, as the single-instant loop.
     #[inline(always)]
-    fn add_loads(
+    fn add_loads<const R: usize>(
         &self,
-        rollers: usize,
         stiffness: f64,
         acc: &mut [[[f64; BATCH]; 2]; LANES],
         entry: &mut usize,
     ) {
+        const { assert!(R >= 1 && R <= 2) };
         let mut power = [0.0; 2 * BATCH];
-        if rollers == 2 {
-            for (p, &d) in power.iter_mut().zip(&self.delta) {
-                *p = pow_10_9_normal(d);
-            }
-        } else {
-            for (p, &d) in power.iter_mut().zip(&self.delta).take(BATCH) {
-                *p = pow_10_9_normal(d);
-            }
+        for (p, &d) in power.iter_mut().zip(&self.delta).take(R * BATCH) {
+            *p = pow_10_9_normal(d);
         }
-        for r in 0..rollers {
+        for r in 0..R {
             let [acc_x, acc_y] = &mut acc[*entry % LANES];
             *entry += 1;
             for l in 0..BATCH {
