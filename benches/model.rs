@@ -3,7 +3,9 @@
 //! right-bearing (paper and consistent variants, outer fault, mid-profile
 //! state), the contact power law against its alternatives, and
 //! 0.1 s of the Eq. 25 outer-fault case with a plain RK4 at 1/512000 s
-//! (51 200 steps, 204 800 evaluations).
+//! (51 200 steps, 204 800 evaluations), and the same 0.1 s through the
+//! crate's sampled integration at 512 kHz output, with the cases'
+//! Dormand–Prince and with RK4 (what `simulate` does, less the file).
 
 use std::hint::black_box;
 
@@ -11,7 +13,9 @@ use axlebox::model::{
     pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, FaultKind, ModelParams,
     SampledBearings, Variant,
 };
-use axlebox::solver::{OdeSystem, SampleBatch, SAMPLE_BATCH};
+use axlebox::solver::{
+    integrate_sampled, Atol, Method, OdeSystem, SampleBatch, DEFAULT_RUNAWAY_BOUND, SAMPLE_BATCH,
+};
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
@@ -149,5 +153,51 @@ fn bench_integration(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_rhs, bench_power, bench_integration);
+/// The cases' integrator (`cases/eq25-outer.toml`): Dormand–Prince at
+/// rtol 3e-4, atol 1e-12, steps of at most 20 µs.
+fn cases_dormand_prince() -> Method {
+    Method::DormandPrince {
+        rtol: 3e-4,
+        atol: Atol::Scalar(1e-12),
+        max_step_s: 2e-5,
+        initial_step_s: None,
+        min_step_s: 0.0,
+        runaway_bound: DEFAULT_RUNAWAY_BOUND,
+    }
+}
+
+fn bench_sampled(c: &mut Criterion) {
+    let mut group = c.benchmark_group("eq25_outer_0p1s_sampled");
+    group.sample_size(10);
+    let samples = (0.1 * FS_HZ) as usize;
+    group.throughput(Throughput::Elements(samples as u64));
+    let methods = [
+        ("dormand_prince", cases_dormand_prince()),
+        ("rk4", Method::rk4(1.0 / FS_HZ)),
+    ];
+    let m = model(Variant::Paper);
+    let y0 = m.equilibrium(MID_PROFILE_S).expect("equilibrium");
+    for (name, method) in &methods {
+        group.bench_function(*name, |b| {
+            b.iter(|| {
+                let mut sum = 0.0;
+                integrate_sampled(&m, method, y0, MID_PROFILE_S, FS_HZ, samples, |s| {
+                    sum += s.dydt[17];
+                    Ok::<(), ()>(())
+                })
+                .expect("integrates");
+                black_box(sum)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    bench_rhs,
+    bench_power,
+    bench_integration,
+    bench_sampled
+);
 criterion_main!(benches);

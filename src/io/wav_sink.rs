@@ -39,6 +39,9 @@ pub struct WavSink {
     frames: u64,
     /// Largest frame count whose data still fits the 32-bit RIFF lengths.
     max_frames: u64,
+    /// One frame's bytes, reused: a frame is one write, not one per
+    /// sample (3.84 M frames of 8 channels in a 7.5 s record at 512 kHz).
+    frame_bytes: Vec<u8>,
 }
 
 impl WavSink {
@@ -88,6 +91,7 @@ impl WavSink {
             channels,
             frames: 0,
             max_frames: max_data_bytes / u64::from(block_align),
+            frame_bytes: vec![0; usize::from(block_align)],
         })
     }
 
@@ -120,10 +124,15 @@ impl WavSink {
                 ),
             });
         }
-        for sample in frame {
-            if let Err(e) = self.file.write_all(&sample.to_le_bytes()) {
-                return Err(self.file.io_error(e));
-            }
+        for (bytes, sample) in self
+            .frame_bytes
+            .chunks_exact_mut(SAMPLE_BYTES as usize)
+            .zip(frame)
+        {
+            bytes.copy_from_slice(&sample.to_le_bytes());
+        }
+        if let Err(e) = self.file.write_all(&self.frame_bytes) {
+            return Err(self.file.io_error(e));
         }
         self.frames += 1;
         Ok(())
