@@ -15,6 +15,7 @@ use super::dense::Dopri5Dense;
 use super::grid::Grid;
 use super::initial_step::initial_step;
 use super::method::DopriParams;
+use super::power::pow;
 use super::sampled::{check_state, Stepper};
 use super::stats::Tally;
 use super::switch::{locate, Switch};
@@ -240,7 +241,7 @@ impl<const N: usize> Dopri5Stepper<N> {
             k,
             y_err: [0.0; N],
             h_next,
-            prev_err_pow: MIN_PREV_ERR.powf(BETA),
+            prev_err_pow: pow(MIN_PREV_ERR, BETA),
             after_reject: false,
             dense: Dopri5Dense::new(y0, y0, &[[0.0; N]; 7], 0.0),
             dense_ready: false,
@@ -345,7 +346,7 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 self.after_reject = true;
                 continue;
             }
-            let err_ratio = err.powf(ALPHA);
+            let err_ratio = pow(err, ALPHA);
             if err <= 1.0 {
                 check_state(t_b, &self.y_b, self.runaway_bound)?;
                 let fac = (err_ratio / self.prev_err_pow / SAFETY)
@@ -354,7 +355,7 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 if self.after_reject {
                     h_new = h_new.min(h);
                 }
-                self.prev_err_pow = err.max(MIN_PREV_ERR).powf(BETA);
+                self.prev_err_pow = pow(err.max(MIN_PREV_ERR), BETA);
                 self.after_reject = false;
                 self.h_next = match switch {
                     // A step cut short says nothing of the step the next

@@ -5,6 +5,7 @@
 //!   Equations I*, 2nd ed., Springer 1993, Sec. II.4 ("Starting step size").
 
 use super::method::DopriParams;
+use super::power::pow;
 use super::stats::Tally;
 use super::OdeSystem;
 
@@ -43,7 +44,7 @@ pub(crate) fn initial_step<S: OdeSystem<N>, const N: usize>(
     let h1 = if d <= 1e-15 || !d.is_finite() {
         (h0 * 1e-3).max(1e-6)
     } else {
-        (0.01 / d).powf(0.2)
+        pow(0.01 / d, 0.2)
     };
     (100.0 * h0).min(h1).min(p.max_step_s)
 }

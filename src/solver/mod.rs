@@ -27,6 +27,7 @@ mod error;
 mod grid;
 mod initial_step;
 mod method;
+mod power;
 mod rk4;
 mod sampled;
 mod stats;
