@@ -75,14 +75,28 @@ pub(crate) unsafe fn forces_inline<const S: usize>(
             delta = _mm256_sub_pd(delta, _mm256_and_pd(over, depth));
             let touches = _mm256_cmp_pd::<_CMP_GE_OQ>(delta, min_normal);
             let bits = _mm256_movemask_pd(touches) as usize;
-            // SAFETY: `bits` < 16, the table's length.
-            let order = _mm256_loadu_si256(COMPRESS.get_unchecked(bits).as_ptr().cast());
             let at = pack.len;
-            // SAFETY (all three stores): at + 4 ≤ S·padded < PACK_LEN.
-            _mm256_storeu_pd(pack.ptr(0, at), compress(delta, order));
-            _mm256_storeu_pd(pack.ptr(1, at), compress(c, order));
-            _mm256_storeu_pd(pack.ptr(2, at), compress(s, order));
-            pack.len += usize::from(TOUCHING[bits]);
+            // Outside the load zone (about half the vectors) nothing is
+            // stored; inside it all four touch, and the lanes are already in
+            // order. Only the vectors at the zone's edges are permuted.
+            // SAFETY (all stores): at + 4 ≤ S·padded < PACK_LEN.
+            match bits {
+                0 => {}
+                ALL_TOUCH => {
+                    _mm256_storeu_pd(pack.ptr(0, at), delta);
+                    _mm256_storeu_pd(pack.ptr(1, at), c);
+                    _mm256_storeu_pd(pack.ptr(2, at), s);
+                    pack.len += 4;
+                }
+                _ => {
+                    // SAFETY: `bits` < 16, the table's length.
+                    let order = _mm256_loadu_si256(COMPRESS.get_unchecked(bits).as_ptr().cast());
+                    _mm256_storeu_pd(pack.ptr(0, at), compress(delta, order));
+                    _mm256_storeu_pd(pack.ptr(1, at), compress(c, order));
+                    _mm256_storeu_pd(pack.ptr(2, at), compress(s, order));
+                    pack.len += usize::from(TOUCHING[bits]);
+                }
+            }
         }
         pack.ends[b] = pack.len;
     }
@@ -161,6 +175,9 @@ unsafe fn lanes_within(lo: usize, hi: usize, at: usize) -> __m256d {
     let below_lo = _mm256_cmpgt_epi64(_mm256_set1_epi64x(lo as i64), index);
     _mm256_castsi256_pd(_mm256_andnot_si256(below_lo, below_hi))
 }
+
+/// The touch mask of a vector whose four lanes all touch.
+const ALL_TOUCH: usize = 0b1111;
 
 /// For each 4-bit mask of touching lanes, the 32-bit lane order that moves
 /// those f64 lanes, in order, to the front (the rest is don't-care): AVX2's
