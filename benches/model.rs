@@ -8,14 +8,15 @@
 //! Dormand–Prince and with RK4 (what `simulate` does, less the file).
 
 use std::hint::black_box;
+use std::path::Path;
+
+use axlebox::case::load_case;
 
 use axlebox::model::{
     pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, FaultKind, ModelParams,
     SampledBearings, Variant,
 };
-use axlebox::solver::{
-    integrate_sampled, Atol, Method, OdeSystem, SampleBatch, DEFAULT_RUNAWAY_BOUND, SAMPLE_BATCH,
-};
+use axlebox::solver::{integrate_sampled, Method, OdeSystem, SampleBatch, SAMPLE_BATCH};
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
@@ -153,17 +154,14 @@ fn bench_integration(c: &mut Criterion) {
     group.finish();
 }
 
-/// The cases' integrator (`cases/eq25-outer.toml`): Dormand–Prince at
-/// rtol 3e-4, atol 1e-12, steps of at most 20 µs.
+/// The integrator of `cases/eq25-outer.toml` (Dormand–Prince, rtol 3e-4),
+/// read from the case file so the bench follows it.
 fn cases_dormand_prince() -> Method {
-    Method::DormandPrince {
-        rtol: 3e-4,
-        atol: Atol::Scalar(1e-12),
-        max_step_s: 2e-5,
-        initial_step_s: None,
-        min_step_s: 0.0,
-        runaway_bound: DEFAULT_RUNAWAY_BOUND,
-    }
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/eq25-outer.toml");
+    load_case(&path)
+        .expect("the shipped case loads")
+        .simulation
+        .integrator
 }
 
 fn bench_sampled(c: &mut Criterion) {

@@ -6,14 +6,13 @@
 //! sampled bearings; and the batches are in fact full.
 
 use std::cell::RefCell;
+use std::path::Path;
 
 mod model_support;
 
+use axlebox::case::load_case;
 use axlebox::model::{BearingModel, SampledBearings, Variant};
-use axlebox::solver::{
-    integrate_sampled, Atol, Method, OdeSystem, Sample, SampleBatch, DEFAULT_RUNAWAY_BOUND,
-    SAMPLE_BATCH,
-};
+use axlebox::solver::{integrate_sampled, OdeSystem, Sample, SampleBatch, SAMPLE_BATCH};
 use model_support::{eq25_model, FAULT_SETUPS};
 
 /// The paper's output rate, Hz (Sec. 3.3).
@@ -69,15 +68,12 @@ impl OdeSystem<24> for Counting<'_> {
 
 /// Every sample's index, time and derivative, as bits (NaN included).
 fn record<S: OdeSystem<24>>(system: &S, y0: [f64; 24]) -> Vec<(usize, u64, [u64; 24])> {
-    // The cases' integrator (cases/*.toml).
-    let method = Method::DormandPrince {
-        rtol: 3e-4,
-        atol: Atol::Scalar(1e-12),
-        max_step_s: 2e-5,
-        initial_step_s: None,
-        min_step_s: 0.0,
-        runaway_bound: DEFAULT_RUNAWAY_BOUND,
-    };
+    // The cases' integrator, from the case file itself.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/eq25-outer.toml");
+    let method = load_case(&path)
+        .expect("the shipped case loads")
+        .simulation
+        .integrator;
     let mut out = Vec::with_capacity(SAMPLES);
     integrate_sampled(
         system,

@@ -236,13 +236,6 @@ impl BearingModel {
         (self.cos_inner, self.cos_outer)
     }
 
-    /// (cos, sin) of roller 1's angle γ = k·φ.
-    #[inline(always)]
-    pub(crate) fn roller_set_direction(&self, shaft: &ShaftState) -> (f64, f64) {
-        let (s, c) = sin_cos(self.roller_set_angle_rad(shaft));
-        (c, s)
-    }
-
     /// Roller 1's angle γ = k·φ, rad.
     #[inline(always)]
     pub(crate) fn roller_set_angle_rad(&self, shaft: &ShaftState) -> f64 {
@@ -312,18 +305,6 @@ impl BearingModel {
             FaultMotion::None
             | FaultMotion::RollerPosition { .. }
             | FaultMotion::RollerSpin { .. } => None,
-        }
-    }
-
-    /// (cos φ, sin φ) if any term needs it, else zeros.
-    #[inline(always)]
-    pub(crate) fn shaft_trig(&self, shaft: &ShaftState) -> (f64, f64) {
-        // (`derivative_batch` takes the same sine and cosine for many instants.)
-        if self.needs_shaft_trig {
-            let (s, c) = sin_cos(shaft.angle_rad);
-            (c, s)
-        } else {
-            (0.0, 0.0)
         }
     }
 

@@ -132,9 +132,9 @@ impl BearingModel {
     /// Roller angles, approaches, fault depths and loads of `side` at (`t_s`, `y`),
     /// by the same rules as the right-hand side.
     pub fn contacts(&self, t_s: f64, y: &[f64; STATE_LEN], side: Side) -> BearingContacts {
-        let shaft = self.speed().state(t_s);
-        let set = self.roller_set_direction(&shaft);
-        let rule = self.depth_rule(side, &shaft, self.shaft_trig(&shaft), set);
+        // The right-hand side's own shared terms, so the rules are its.
+        let at = self.instant(t_s);
+        let (set, rule) = (at.set, at.rule(side));
         let d = side.dofs();
         let dx = y[d.inner_x.position()] - y[d.outer_x.position()];
         let dy = y[d.inner_y.position()] - y[d.outer_y.position()];
@@ -147,7 +147,7 @@ impl BearingModel {
             force_x_n: 0.0,
             force_y_n: 0.0,
         };
-        let gamma = self.roller_ratio * shaft.angle_rad;
+        let gamma = self.roller_set_angle_rad(&at.shaft);
         for i in 0..self.rollers.count {
             let (c, s) = self.rollers.direction(i, set.0, set.1);
             let depth = match rule {

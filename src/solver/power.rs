@@ -194,7 +194,7 @@ mod tests {
         assert!(pow(-1.0, 0.2).is_nan());
         assert!(pow(f64::NAN, 0.2).is_nan());
         assert!(pow(2.0, f64::NAN).is_nan());
-        // Powers of two to integer powers come out exact.
+        // These two powers of two come out exact (not a general claim).
         assert_eq!(pow(4.0, 0.5), 2.0);
         assert_eq!(pow(2.0, 10.0), 1024.0);
         // Subnormal x, and results at the ends of the range.
