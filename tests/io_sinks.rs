@@ -1,9 +1,11 @@
 //! Writers: atomic replacement, WAV/CSV/JSON round trips, refusal of bad data.
 
-use std::io::Write;
+use std::io::{Seek, SeekFrom, Write};
 use std::path::Path;
 
-use axlebox::io::{write_json, AtomicFile, CsvColumn, CsvSink, WavSink, WriteError};
+use axlebox::io::{
+    write_json, AtomicFile, CsvColumn, CsvSink, WavSink, WriteError, WRITEBACK_CHUNK_BYTES,
+};
 
 fn dir_entries(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
@@ -47,6 +49,35 @@ fn atomic_file_dropped_leaves_old_content_and_no_temp() {
     f.write_all(b"new").unwrap();
     f.commit().unwrap();
     assert_eq!(std::fs::read(&target).unwrap(), b"new");
+}
+
+#[test]
+fn atomic_file_spanning_write_back_chunks_keeps_every_byte_and_a_patched_header() {
+    // Two and a half write-back chunks of a known byte pattern, written in
+    // uneven pieces so that the hints fall mid-buffer, then the first bytes
+    // patched after a seek, as the WAV sink patches its header: the early
+    // write-back must not lose or reorder anything.
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("big.bin");
+    let len = WRITEBACK_CHUNK_BYTES * 5 / 2;
+    let pattern = |i: usize| (i.wrapping_mul(2_654_435_761) >> 13) as u8;
+    let expected: Vec<u8> = (0..len).map(pattern).collect();
+    let mut f = AtomicFile::create(&target).unwrap();
+    let piece = 65_521; // prime, so pieces straddle chunk boundaries
+    for chunk in expected.chunks(piece) {
+        f.write_all(chunk).unwrap();
+    }
+    f.seek(SeekFrom::Start(0)).unwrap();
+    f.write_all(b"HEAD").unwrap();
+    f.commit().unwrap();
+    let written = std::fs::read(&target).unwrap();
+    assert_eq!(written.len(), len);
+    assert_eq!(&written[..4], b"HEAD");
+    assert!(
+        written[4..] == expected[4..],
+        "content differs after the header"
+    );
+    assert_eq!(dir_entries(dir.path()), vec!["big.bin".to_string()]);
 }
 
 #[test]

@@ -1,5 +1,15 @@
 //! All-or-nothing output files: write a temporary file next to the target,
 //! then fsync and rename it into place.
+//!
+//! A 512 kHz simulation writes ~16 MB of WAV per simulated second, and an
+//! fsync at the end of 123 MB (the 7.5 s Eq. 25 case) blocked for 0.29 s on
+//! this project's VM, 15 % of the run's wall time, because the kernel had
+//! held nearly all of it as dirty pages. So on Linux the file asks the
+//! kernel to start writing back every [`WRITEBACK_CHUNK_BYTES`] as they are
+//! written (`sync_file_range(SYNC_FILE_RANGE_WRITE)`, which only queues the
+//! I/O and returns): the disk works while the simulation computes, and the
+//! final fsync waits for the last chunk only. The durability is the same
+//! (the fsync still covers everything); elsewhere the hint is skipped.
 
 use std::fs::{File, OpenOptions};
 use std::io::{self, BufWriter, Seek, SeekFrom, Write};
@@ -25,7 +35,15 @@ pub struct AtomicFile {
     temp: PathBuf,
     /// `None` once committed (or after the handle was taken for commit).
     out: Option<BufWriter<File>>,
+    /// Bytes handed to the writer since the last write-back hint.
+    unhinted_bytes: usize,
 }
+
+/// How many written bytes make one early write-back request: large enough
+/// that the system call (~1 µs) is noise next to computing the data (8 MiB
+/// is half a simulated second at 512 kHz, 8 channels), small enough that the
+/// final fsync has little left to wait for.
+pub const WRITEBACK_CHUNK_BYTES: usize = 8 << 20;
 
 impl AtomicFile {
     /// Create the temporary file for `target`.
@@ -56,6 +74,7 @@ impl AtomicFile {
             target: target.to_path_buf(),
             temp,
             out: Some(BufWriter::new(file)),
+            unhinted_bytes: 0,
         })
     }
 
@@ -108,7 +127,38 @@ impl AtomicFile {
     fn writer(&mut self) -> io::Result<&mut BufWriter<File>> {
         self.out.as_mut().ok_or_else(closed)
     }
+
+    /// Counts `n` written bytes and, every [`WRITEBACK_CHUNK_BYTES`], asks
+    /// the kernel to start writing back what it already holds.
+    fn note_written(&mut self, n: usize) {
+        self.unhinted_bytes += n;
+        if self.unhinted_bytes < WRITEBACK_CHUNK_BYTES {
+            return;
+        }
+        self.unhinted_bytes = 0;
+        if let Some(out) = &self.out {
+            start_writeback(out.get_ref());
+        }
+    }
 }
+
+/// Queues write-back of all of `file`'s dirty pages and returns without
+/// waiting. A hint only: a failure here (a file system without support) is
+/// ignored, since [`AtomicFile::commit`]'s fsync reports any real I/O error.
+#[cfg(target_os = "linux")]
+fn start_writeback(file: &File) {
+    use std::os::fd::AsRawFd;
+    // Offset 0 and length 0 mean the whole file. The WRITE flag alone
+    // starts I/O on pages not already under write-back and does not wait.
+    // SAFETY: the descriptor is open for as long as `file` is borrowed, and
+    // the call touches no memory of ours.
+    unsafe {
+        libc::sync_file_range(file.as_raw_fd(), 0, 0, libc::SYNC_FILE_RANGE_WRITE);
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn start_writeback(_file: &File) {}
 
 fn closed() -> io::Error {
     io::Error::other("output file already closed")
@@ -116,11 +166,15 @@ fn closed() -> io::Error {
 
 impl Write for AtomicFile {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        self.writer()?.write(buf)
+        let n = self.writer()?.write(buf)?;
+        self.note_written(n);
+        Ok(n)
     }
 
     fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
-        self.writer()?.write_all(buf)
+        self.writer()?.write_all(buf)?;
+        self.note_written(buf.len());
+        Ok(())
     }
 
     fn flush(&mut self) -> io::Result<()> {

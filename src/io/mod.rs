@@ -18,7 +18,7 @@ mod time_axis;
 mod wav;
 mod wav_sink;
 
-pub use atomic::AtomicFile;
+pub use atomic::{AtomicFile, WRITEBACK_CHUNK_BYTES};
 pub use csv_sink::{write_json, CsvColumn, CsvSink};
 pub use error::{RecordingError, WriteError};
 pub use recording::{list_channels, read_recording, ChannelSelector, ReadOptions, Recording};
