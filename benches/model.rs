@@ -97,7 +97,10 @@ fn bench_rhs(c: &mut Criterion) {
             rk4(&m, batch.t_s[i], &mut y_i, 1.0 / FS_HZ, 1);
         }
         batch.len = SAMPLE_BATCH;
-        for (name, sys) in [("both", &m), ("right", &right)] {
+        // `full`: every component; `both`: the sensor channels (the
+        // default, what `simulate` takes); `right`: a replication run's.
+        let full = m.clone().with_sampled_bearings(SampledBearings::Full);
+        for (name, sys) in [("full", &full), ("both", &m), ("right", &right)] {
             group.bench_function(format!("{}_outer_batch8_{name}", variant.name()), |b| {
                 b.iter(|| {
                     sys.sample_rhs_batch(black_box(&mut batch));

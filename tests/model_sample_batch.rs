@@ -97,7 +97,11 @@ fn batched_samples_give_the_one_at_a_time_bits() {
         for (kind, bearing) in FAULT_SETUPS {
             let model = eq25_model(variant, kind, bearing);
             let y0 = model.equilibrium(T0_S).expect("equilibrium");
-            for sampled in [SampledBearings::Both, SampledBearings::RightOnly] {
+            for sampled in [
+                SampledBearings::Full,
+                SampledBearings::Both,
+                SampledBearings::RightOnly,
+            ] {
                 let model = model.clone().with_sampled_bearings(sampled);
                 let counting = Counting {
                     model: &model,

@@ -1,7 +1,8 @@
-//! The per-sample derivative restricted to the right bearing
+//! The per-sample derivative restricted to the sensor channels of both
+//! bearings ([`SampledBearings::Both`], the default) or of the right one
 //! ([`SampledBearings::RightOnly`]) gives the same bits as the full
-//! right-hand side for the channels it keeps, and NaN for the rest, and a
-//! whole simulation's right-bearing channels do not change with it.
+//! right-hand side for the components it keeps, and NaN for the rest, and a
+//! whole simulation's kept channels do not change with it.
 
 mod model_support;
 
@@ -14,11 +15,21 @@ use axlebox::speed::SpeedSpec;
 use indicatif::ProgressBar;
 use model_support::{eq25_model, FAULT_SETUPS};
 
-/// The acceleration components the right-only sample keeps: the right
-/// outer ring's x and y and the right resonator's y.
-fn kept() -> [usize; 3] {
-    let d = Side::Right.dofs();
-    [d.outer_x, d.outer_y, d.resonator_y].map(|dof: Dof| dof.velocity())
+/// The acceleration components a restricted sample keeps: each kept
+/// bearing's outer ring x and y and resonator y.
+fn kept(sampled: SampledBearings) -> Vec<usize> {
+    let sides: &[Side] = match sampled {
+        SampledBearings::Full => unreachable!("the full derivative keeps everything"),
+        SampledBearings::Both => &[Side::Right, Side::Left],
+        SampledBearings::RightOnly => &[Side::Right],
+    };
+    sides
+        .iter()
+        .flat_map(|side| {
+            let d = side.dofs();
+            [d.outer_x, d.outer_y, d.resonator_y].map(|dof: Dof| dof.velocity())
+        })
+        .collect()
 }
 
 /// Perturbation of the displacements, m: five times the paper variant's
@@ -43,35 +54,76 @@ fn perturbed(m: &BearingModel, t_s: f64, k: usize) -> [f64; STATE_LEN] {
 }
 
 #[test]
-fn right_only_samples_keep_the_full_bits() {
-    for variant in Variant::BOTH {
-        for (kind, bearing) in FAULT_SETUPS {
-            let full = eq25_model(variant, kind, bearing);
-            let right = full
-                .clone()
-                .with_sampled_bearings(SampledBearings::RightOnly);
-            for k in 0..200 {
-                let t_s = 0.3 + 0.0357 * k as f64;
-                let y = perturbed(&full, t_s, k);
-                let (mut a, mut b) = ([0.0; STATE_LEN], [0.0; STATE_LEN]);
-                full.rhs(t_s, &y, &mut a);
-                right.sample_rhs(t_s, &y, &mut b);
-                for i in 0..STATE_LEN {
-                    if kept().contains(&i) {
-                        assert_eq!(
-                            a[i].to_bits(),
-                            b[i].to_bits(),
-                            "{variant:?} {kind:?} t {t_s} i {i}"
-                        );
-                    } else {
-                        assert!(b[i].is_nan(), "component {i} should be NaN");
+fn restricted_samples_keep_the_full_bits() {
+    for sampled in [SampledBearings::Both, SampledBearings::RightOnly] {
+        let kept = kept(sampled);
+        for variant in Variant::BOTH {
+            for (kind, bearing) in FAULT_SETUPS {
+                let full =
+                    eq25_model(variant, kind, bearing).with_sampled_bearings(SampledBearings::Full);
+                let restricted = full.clone().with_sampled_bearings(sampled);
+                for k in 0..200 {
+                    let t_s = 0.3 + 0.0357 * k as f64;
+                    let y = perturbed(&full, t_s, k);
+                    let (mut a, mut b, mut c) =
+                        ([0.0; STATE_LEN], [0.0; STATE_LEN], [0.0; STATE_LEN]);
+                    full.rhs(t_s, &y, &mut a);
+                    restricted.sample_rhs(t_s, &y, &mut b);
+                    full.sample_rhs(t_s, &y, &mut c);
+                    let what = format!("{sampled:?} {variant:?} {kind:?} t {t_s}");
+                    assert_eq!(a, c, "{what}: the full sample is the full derivative");
+                    for i in 0..STATE_LEN {
+                        if kept.contains(&i) {
+                            assert_eq!(a[i].to_bits(), b[i].to_bits(), "{what} i {i}");
+                        } else {
+                            assert!(b[i].is_nan(), "{what}: component {i} should be NaN");
+                        }
                     }
+                    // The stepping derivative is the full one either way.
+                    restricted.rhs(t_s, &y, &mut b);
+                    assert_eq!(a, b, "{what}");
                 }
-                // The stepping derivative is the full one either way.
-                right.rhs(t_s, &y, &mut b);
-                assert_eq!(a, b);
             }
         }
+    }
+}
+
+#[test]
+fn the_default_sample_keeps_every_sensor_channel_of_the_full_one() {
+    let spec = SimulationSpec {
+        bearing: "crh-axlebox".into(),
+        variant: Variant::Consistent,
+        fault: FaultKind::Inner,
+        fault_size_mm: 1.0,
+        fault_bearing: Side::Right,
+        fault_angle_deg: None,
+        speed: SpeedSpec::Eq25,
+        duration_s: 0.4,
+        fs_hz: 51_200.0,
+        integrator: Method::dormand_prince(1e-4, 1e-12),
+        noise: None,
+        seed: 0,
+    };
+    let record = |sampled: SampledBearings| {
+        let sim = Simulation::new(&spec)
+            .expect("spec")
+            .with_sampled_bearings(sampled);
+        let mut frames = Vec::new();
+        let stats = sim
+            .run(&ProgressBar::hidden(), |_, f| {
+                frames.push(f.map(f64::to_bits));
+                Ok(())
+            })
+            .expect("runs");
+        (frames, stats)
+    };
+    let (default, stats_default) = record(SampledBearings::default());
+    let (full, stats_full) = record(SampledBearings::Full);
+    assert_eq!(SampledBearings::default(), SampledBearings::Both);
+    assert_eq!(stats_default, stats_full);
+    assert_eq!(default.len(), full.len());
+    if let Some(k) = (0..full.len()).find(|&k| default[k] != full[k]) {
+        panic!("frame {k} differs: {:?} vs {:?}", default[k], full[k]);
     }
 }
 

@@ -73,18 +73,24 @@ pub struct BearingModel {
 /// The bearings whose channels an output sample needs.
 ///
 /// The integrator always steps the whole model; this only decides how much
-/// of the derivative [`OdeSystem::sample_rhs`] computes for the sink: a
-/// replication run that analyses one right-bearing channel need not pay
-/// for the left bearing's contact forces at every one of 3.84 M samples.
+/// of the derivative [`OdeSystem::sample_rhs`] computes for the sink: the
+/// sensor channels read only the outer rings' and resonators'
+/// accelerations, so a sample need not pay for the shaft's, the inner
+/// rings' or the unbalance, and a replication run that analyses one
+/// right-bearing channel need not pay for the left bearing's contact forces
+/// either, at every one of 3.84 M samples. The components kept are the same
+/// bits as the full derivative's; every other one is NaN.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum SampledBearings {
-    /// The full derivative (every channel).
+    /// The full derivative, every component: for a sink of its own that
+    /// reads more than the sensor channels.
+    Full,
+    /// Both bearings' outer-ring x, y and resonator y accelerations (every
+    /// sensor channel of Eqs. 2–4).
     #[default]
     Both,
-    /// Only the right bearing's outer-ring and resonator accelerations
-    /// (`dydt` of the right outer ring x, y and resonator y); every other
-    /// component of the sample's derivative is NaN. Those three are the same
-    /// bits as the full derivative's.
+    /// Only the right bearing's outer-ring x, y and resonator y
+    /// accelerations.
     RightOnly,
 }
 

@@ -54,6 +54,8 @@ impl OdeSystem<STATE_LEN> for BearingModel {
 pub(super) enum Part {
     /// All 24 components (Eqs. 1–4).
     Full,
+    /// [`SampledBearings::Both`]'s six.
+    BothSample,
     /// [`SampledBearings::RightOnly`]'s three.
     RightSample,
 }
@@ -100,7 +102,8 @@ impl Instant {
 impl BearingModel {
     fn sample_part(&self) -> Part {
         match self.sampled {
-            SampledBearings::Both => Part::Full,
+            SampledBearings::Full => Part::Full,
+            SampledBearings::Both => Part::BothSample,
             SampledBearings::RightOnly => Part::RightSample,
         }
     }
@@ -164,7 +167,7 @@ impl BearingModel {
     ) {
         let (at, phase) = self.instant_with_phase(t_s);
         match part {
-            Part::Full => {
+            Part::Full | Part::BothSample => {
                 // SAFETY: the caller's contract.
                 let [force_r, force_l] = bearing_forces(
                     path,
@@ -174,8 +177,12 @@ impl BearingModel {
                     at.set,
                     [approach_m(Side::Right, y), approach_m(Side::Left, y)],
                 );
-                let unbalance_n = self.unbalance_from(&at.shaft, at.trig, phase);
-                self.assemble_full(y, [force_r, force_l], unbalance_n, dydt);
+                if part == Part::Full {
+                    let unbalance_n = self.unbalance_from(&at.shaft, at.trig, phase);
+                    self.assemble_full(y, [force_r, force_l], unbalance_n, dydt);
+                } else {
+                    self.assemble_sampled([Side::Right, Side::Left], y, [force_r, force_l], dydt);
+                }
             }
             Part::RightSample => {
                 // The right bearing is the first of the pair, so its packed
@@ -190,7 +197,7 @@ impl BearingModel {
                     at.set,
                     [approach_m(Side::Right, y)],
                 );
-                self.assemble_right(y, force_r, dydt);
+                self.assemble_sampled([Side::Right], y, [force_r], dydt);
             }
         }
     }
@@ -294,18 +301,22 @@ impl BearingModel {
         dydt[d.resonator_y.velocity()] = (-cb * (vb - vy2) - kb * (yb - y2)) * inv_mb;
     }
 
-    /// [`SampledBearings::RightOnly`]'s derivative from the right bearing's
-    /// contact force: its outer ring's and resonator's accelerations, every
-    /// other component NaN.
+    /// A sampled part's derivative ([`SampledBearings::Both`] or
+    /// [`SampledBearings::RightOnly`]) from the contact forces of `sides`:
+    /// their outer rings' and resonators' accelerations, every other
+    /// component NaN.
     #[inline(always)]
-    pub(super) fn assemble_right(
+    pub(super) fn assemble_sampled<const S: usize>(
         &self,
+        sides: [Side; S],
         y: &[f64; STATE_LEN],
-        force_r: (f64, f64),
+        forces_n: [(f64, f64); S],
         dydt: &mut [f64; STATE_LEN],
     ) {
         dydt.fill(f64::NAN);
-        self.outer_accelerations(Side::Right, y, force_r, dydt);
+        for (side, force_n) in sides.into_iter().zip(forces_n) {
+            self.outer_accelerations(side, y, force_n, dydt);
+        }
     }
 
     /// Eqs. 1–4 given both bearings' contact forces (Eqs. 5–16) and the

@@ -28,7 +28,7 @@ impl BearingModel {
     ) {
         let at = self.batch_instants(&batch.t_s);
         let forces = match part {
-            Part::Full => {
+            Part::Full | Part::BothSample => {
                 let load = self.batch_load(&at, batch, [Side::Right, Side::Left]);
                 self.rollers.batch_forces(&load)
             }
@@ -52,7 +52,7 @@ impl BearingModel {
         };
         let unbalance = match part {
             Part::Full => self.batch_unbalance(&batch.t_s, &at),
-            Part::RightSample => [(0.0, 0.0); BATCH],
+            Part::BothSample | Part::RightSample => [(0.0, 0.0); BATCH],
         };
         let samples = batch.y.iter().zip(&mut batch.dydt).zip(unbalance);
         for (i, ((y, dydt), unbalance_n)) in samples.enumerate().take(batch.len) {
@@ -60,7 +60,15 @@ impl BearingModel {
                 Part::Full => {
                     self.assemble_full(y, [lane(&right, i), lane(&left, i)], unbalance_n, dydt)
                 }
-                Part::RightSample => self.assemble_right(y, lane(&right, i), dydt),
+                Part::BothSample => self.assemble_sampled(
+                    [Side::Right, Side::Left],
+                    y,
+                    [lane(&right, i), lane(&left, i)],
+                    dydt,
+                ),
+                Part::RightSample => {
+                    self.assemble_sampled([Side::Right], y, [lane(&right, i)], dydt)
+                }
             }
         }
     }
