@@ -95,10 +95,15 @@ fn atomic_file_unwritable_path_names_the_path() {
 
 #[test]
 fn wav_sink_round_trips_through_hound_bit_exact() {
+    // Less than one of the sink's 64 KiB blocks, and (7 channels, 28-byte
+    // frames that do not divide a block) eight and a half of them.
+    round_trip(3, 1000);
+    round_trip(7, 20_000);
+}
+
+fn round_trip(channels: usize, frames: usize) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("sim.wav");
-    let channels = 3;
-    let frames = 1000;
     // Physical values well outside +-1 must survive unclipped.
     let value = |i: usize, c: usize| ((i as f32) * 0.37 + c as f32).sin() * 25.0 - c as f32;
     let mut sink = WavSink::create(&path, 51_200, channels).unwrap();

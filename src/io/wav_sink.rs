@@ -12,6 +12,11 @@ const SAMPLE_BYTES: u32 = 4;
 /// Header bytes before the sample data: RIFF/WAVE (12) + fmt chunk (8 + 18)
 /// + fact chunk (8 + 4) + data chunk header (8).
 const HEADER_BYTES: u32 = 58;
+/// Frames are collected into a block of about this many bytes before it is
+/// handed to the file: a 32-byte write per frame was a library `memcpy`
+/// call and a buffer check each, 3.84 M times in a 7.5 s record at 512 kHz,
+/// and 2.9 % of `simulate`; 64 KiB is a few hundred microseconds of frames.
+const BLOCK_BYTES: usize = 64 << 10;
 /// Offsets of the length fields patched by [`WavSink::finish`].
 const RIFF_LEN_OFFSET: u64 = 4;
 const FACT_FRAMES_OFFSET: u64 = 46;
@@ -25,8 +30,8 @@ const DATA_LEN_OFFSET: u64 = 54;
 /// `WAVE_FORMAT_EXTENSIBLE` (tag 0xFFFE), which some tools mishandle, so the
 /// 58-byte header is written here. Samples are not scaled or clipped (the
 /// values are physical quantities, |x| may exceed 1). Memory use is constant:
-/// frames go straight into a buffered [`AtomicFile`], and the file appears
-/// at its path only when [`finish`](Self::finish) succeeds.
+/// frames go, a block at a time, into an [`AtomicFile`], and the file
+/// appears at its path only when [`finish`](Self::finish) succeeds.
 ///
 /// # References
 /// - Microsoft, "WAVEFORMATEX structure" (mmreg.h), Win32 documentation.
@@ -39,9 +44,10 @@ pub struct WavSink {
     frames: u64,
     /// Largest frame count whose data still fits the 32-bit RIFF lengths.
     max_frames: u64,
-    /// One frame's bytes, reused: a frame is one write, not one per
-    /// sample (3.84 M frames of 8 channels in a 7.5 s record at 512 kHz).
-    frame_bytes: Vec<u8>,
+    /// Frames not yet handed to the file (see [`BLOCK_BYTES`]): the first
+    /// `filled` bytes of room for a block and one more frame.
+    block: Vec<u8>,
+    filled: usize,
 }
 
 impl WavSink {
@@ -91,7 +97,8 @@ impl WavSink {
             channels,
             frames: 0,
             max_frames: max_data_bytes / u64::from(block_align),
-            frame_bytes: vec![0; usize::from(block_align)],
+            block: vec![0; BLOCK_BYTES + usize::from(block_align)],
+            filled: 0,
         })
     }
 
@@ -106,14 +113,17 @@ impl WavSink {
                 expected: self.channels,
             });
         }
-        if let Some((column, &value)) = frame.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(WriteError::NonFinite {
-                path: self.file.path().to_path_buf(),
-                what: "frame",
-                index: self.frames,
-                column,
-                value: f64::from(value),
-            });
+        // The scan that names the column runs only when one is bad.
+        if !frame.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            if let Some((column, &value)) = frame.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(WriteError::NonFinite {
+                    path: self.file.path().to_path_buf(),
+                    what: "frame",
+                    index: self.frames,
+                    column,
+                    value: f64::from(value),
+                });
+            }
         }
         if self.frames >= self.max_frames {
             return Err(WriteError::TooLarge {
@@ -124,17 +134,27 @@ impl WavSink {
                 ),
             });
         }
-        for (bytes, sample) in self
-            .frame_bytes
-            .chunks_exact_mut(SAMPLE_BYTES as usize)
-            .zip(frame)
-        {
+        let end = self.filled + frame.len() * SAMPLE_BYTES as usize;
+        // In bounds: `filled` < BLOCK_BYTES after every frame, and the block
+        // has room for one more frame past it.
+        let room = &mut self.block[self.filled..end];
+        for (bytes, sample) in room.chunks_exact_mut(SAMPLE_BYTES as usize).zip(frame) {
             bytes.copy_from_slice(&sample.to_le_bytes());
         }
-        if let Err(e) = self.file.write_all(&self.frame_bytes) {
+        self.filled = end;
+        self.frames += 1;
+        if self.filled >= BLOCK_BYTES {
+            self.write_block()?;
+        }
+        Ok(())
+    }
+
+    /// Hands the collected frames to the file.
+    fn write_block(&mut self) -> Result<(), WriteError> {
+        if let Err(e) = self.file.write_all(&self.block[..self.filled]) {
             return Err(self.file.io_error(e));
         }
-        self.frames += 1;
+        self.filled = 0;
         Ok(())
     }
 
@@ -145,6 +165,7 @@ impl WavSink {
 
     /// Fill in the header lengths and move the file into place.
     pub fn finish(mut self) -> Result<(), WriteError> {
+        self.write_block()?;
         // Bounded by max_frames, so these fit in u32.
         let data_bytes = (self.frames * self.channels as u64 * u64::from(SAMPLE_BYTES)) as u32;
         let patches = [
