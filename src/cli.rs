@@ -259,13 +259,16 @@ pub struct SimulateArgs {
     /// Model variant [default: paper].
     #[arg(long, value_enum)]
     pub variant: Option<VariantArg>,
-    /// Integrator [default: rk4].
+    /// Integrator [default: a case file's, else dopri5 at rtol 3e-4, atol
+    /// 1e-12 and a 20 µs step cap, the cases' own: three times as accurate
+    /// as rk4 at 1/512000 s with 44 % of its evaluations]. The flags of the
+    /// other integrator are refused.
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
     /// RK4 internal step, s [default: 1/512000].
     #[arg(long)]
     pub step_s: Option<f64>,
-    /// Dormand–Prince relative tolerance [default: 1e-6].
+    /// Dormand–Prince relative tolerance [default: 3e-4].
     #[arg(long)]
     pub rtol: Option<f64>,
     /// Dormand–Prince absolute tolerance, state units (m, m/s) [default: 1e-12].

@@ -172,3 +172,78 @@ fn simulate_is_deterministic_and_leaves_nothing_on_bad_input() {
         .collect();
     assert_eq!(leftovers.len(), 4, "{leftovers:?}");
 }
+
+/// The `integrator` table of a simulation's sidecar.
+fn sidecar_integrator(record: &std::path::Path) -> serde_json::Value {
+    let sidecar: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(record.with_extension("json")).unwrap()).unwrap();
+    sidecar["simulation"]["integrator"].clone()
+}
+
+#[test]
+fn simulate_takes_the_cases_integrator_by_default_and_refuses_the_other_ones_flags() {
+    let dir = tempfile::tempdir().unwrap();
+    let short = [
+        "simulate",
+        "--quiet",
+        "--duration-s",
+        "0.01",
+        "--fs-hz",
+        "64000",
+    ];
+    // Bare: the cases' Dormand–Prince.
+    let bare = dir.path().join("bare.wav");
+    axlebox()
+        .args(short)
+        .arg("--out")
+        .arg(&bare)
+        .assert()
+        .success();
+    let method = sidecar_integrator(&bare);
+    assert_eq!(method["method"], "dormand-prince", "{method}");
+    assert_eq!(method["rtol"], 3e-4, "{method}");
+    assert_eq!(method["atol"], 1e-12, "{method}");
+    assert_eq!(method["max_step_s"], 2e-5, "{method}");
+    // A case file's integrator is kept, and its own flag overrides it.
+    let case = dir.path().join("case.wav");
+    axlebox()
+        .args(short)
+        .args(["--case", "cases/eq25-outer.toml", "--rtol", "1e-5", "--out"])
+        .arg(&case)
+        .assert()
+        .success();
+    let method = sidecar_integrator(&case);
+    assert_eq!(method["method"], "dormand-prince", "{method}");
+    assert_eq!(method["rtol"], 1e-5, "{method}");
+    assert_eq!(method["max_step_s"], 2e-5, "{method}");
+    // --integrator picks the method, with its own defaults.
+    let rk4 = dir.path().join("rk4.wav");
+    axlebox()
+        .args(short)
+        .args(["--integrator", "rk4", "--out"])
+        .arg(&rk4)
+        .assert()
+        .success();
+    let method = sidecar_integrator(&rk4);
+    assert_eq!(method["method"], "rk4", "{method}");
+    assert_eq!(method["step_s"], 1.0 / 512_000.0, "{method}");
+    // The other method's flag is an error, not silently dropped.
+    let bad = dir.path().join("bad.wav");
+    for (extra, flag) in [
+        (&["--integrator", "rk4", "--rtol", "1e-5"][..], "--rtol"),
+        (&["--integrator", "rk4", "--atol", "1e-9"][..], "--atol"),
+        (&["--step-s", "1e-6"][..], "--step-s"),
+    ] {
+        let assert = axlebox()
+            .args(short)
+            .args(extra)
+            .arg("--out")
+            .arg(&bad)
+            .assert()
+            .code(2);
+        let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(flag) && err.contains("--integrator"), "{err}");
+        assert!(!bad.exists());
+    }
+}

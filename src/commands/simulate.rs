@@ -8,10 +8,10 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use axlebox::case::load_case;
 use axlebox::model::{FaultKind, Side, Variant};
 use axlebox::simulation::{
-    write_record, NoiseEnvelope, NoiseSpec, RecordFormat, Sidecar, Simulation, SimulationSpec,
-    DEFAULT_DOPRI_ATOL, DEFAULT_DOPRI_RTOL,
+    default_integrator, write_record, NoiseEnvelope, NoiseSpec, RecordFormat, Sidecar, Simulation,
+    SimulationSpec,
 };
-use axlebox::solver::Method;
+use axlebox::solver::{Atol, Method};
 use axlebox::speed::SpeedSpec;
 
 use crate::cli::{FaultArg, IntegratorArg, NoiseEnvelopeArg, SideArg, SimulateArgs, VariantArg};
@@ -28,7 +28,7 @@ fn default_spec() -> SimulationSpec {
         speed: SpeedSpec::Eq25,
         duration_s: 7.5,
         fs_hz: axlebox::simulation::PAPER_FS_HZ,
-        integrator: Method::default(),
+        integrator: default_integrator(),
         noise: None,
         seed: 0,
     }
@@ -77,25 +77,7 @@ fn spec_from_args(args: &SimulateArgs) -> Result<SimulationSpec, axlebox::Error>
             VariantArg::Consistent => Variant::Consistent,
         };
     }
-    match args.integrator {
-        Some(IntegratorArg::Rk4) => {
-            spec.integrator = Method::rk4(
-                args.step_s
-                    .unwrap_or(1.0 / axlebox::simulation::PAPER_FS_HZ),
-            );
-        }
-        Some(IntegratorArg::Dopri5) => {
-            spec.integrator = Method::dormand_prince(
-                args.rtol.unwrap_or(DEFAULT_DOPRI_RTOL),
-                args.atol.unwrap_or(DEFAULT_DOPRI_ATOL),
-            );
-        }
-        None => {
-            if let (Some(step), Method::Rk4 { step_s, .. }) = (args.step_s, &mut spec.integrator) {
-                *step_s = step;
-            }
-        }
-    }
+    spec.integrator = integrator_from_args(args, spec.integrator)?;
     if let Some(snr_db) = args.snr_db {
         let envelope = match args.noise_envelope {
             Some(NoiseEnvelopeArg::Constant) => NoiseEnvelope::Constant,
@@ -107,6 +89,51 @@ fn spec_from_args(args: &SimulateArgs) -> Result<SimulationSpec, axlebox::Error>
         spec.seed = seed;
     }
     Ok(spec)
+}
+
+/// The run's integrator: `--integrator` picks the method (with its
+/// defaults), otherwise the case's or the default one is kept; then the
+/// method's own flags override its settings. A flag of the other method is
+/// refused rather than ignored.
+fn integrator_from_args(args: &SimulateArgs, from_case: Method) -> Result<Method, axlebox::Error> {
+    let mut method = match args.integrator {
+        Some(IntegratorArg::Rk4) => Method::default(),
+        Some(IntegratorArg::Dopri5) => default_integrator(),
+        None => from_case,
+    };
+    let misplaced = |flag: &str, wants: &str, has: &str| {
+        axlebox::Error::Usage(format!(
+            "{flag} applies to the {wants} integrator, but this run's is {has} \
+             (choose it with --integrator {wants})"
+        ))
+    };
+    match &mut method {
+        Method::Rk4 { step_s, .. } => {
+            if args.rtol.is_some() || args.atol.is_some() {
+                let flag = if args.rtol.is_some() {
+                    "--rtol"
+                } else {
+                    "--atol"
+                };
+                return Err(misplaced(flag, "dopri5", "rk4"));
+            }
+            if let Some(step) = args.step_s {
+                *step_s = step;
+            }
+        }
+        Method::DormandPrince { rtol, atol, .. } => {
+            if args.step_s.is_some() {
+                return Err(misplaced("--step-s", "rk4", "dopri5"));
+            }
+            if let Some(r) = args.rtol {
+                *rtol = r;
+            }
+            if let Some(a) = args.atol {
+                *atol = Atol::Scalar(a);
+            }
+        }
+    }
+    Ok(method)
 }
 
 pub fn run(args: &SimulateArgs) -> Result<ExitCode, axlebox::Error> {

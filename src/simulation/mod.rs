@@ -15,6 +15,7 @@ pub use noise::{NoisePlan, PowerTally};
 pub use output::{write_record, RecordFormat, RecordSummary};
 pub use run::Simulation;
 pub use spec::{
-    NoiseEnvelope, NoiseSpec, SimulationSpec, DEFAULT_DOPRI_ATOL, DEFAULT_DOPRI_RTOL, PAPER_FS_HZ,
+    default_integrator, NoiseEnvelope, NoiseSpec, SimulationSpec, DEFAULT_DOPRI_ATOL,
+    DEFAULT_DOPRI_MAX_STEP_S, DEFAULT_DOPRI_RTOL, PAPER_FS_HZ,
 };
 pub use truth::{expected_fault_order, Sidecar, SolverSummary, Truth};

@@ -9,13 +9,32 @@ use crate::speed::SpeedSpec;
 /// 512000 Hz"); also the default output rate.
 pub const PAPER_FS_HZ: f64 = 512_000.0;
 
-/// Default Dormand–Prince relative tolerance: NOTES found the mean step
-/// (~1e-5 s) set by the fault edges, not the tolerance, so a tight value
-/// costs little.
-pub const DEFAULT_DOPRI_RTOL: f64 = 1e-6;
+/// Default Dormand–Prince relative tolerance: the cases'. Over the full
+/// 7.5 s Eq. 25 outer case it is three times as accurate as RK4 at
+/// 1/512000 s (relative RMS difference from RK4 at 1/16 of that step:
+/// 5.9e-3 against 1.8e-2) with 44 % of its right-hand-side evaluations
+/// (6.80 M against 15.36 M); tighter values buy little, as the reference's
+/// own error floor is 1.2e-3 (`docs/model.md`, "Integrator choice").
+pub const DEFAULT_DOPRI_RTOL: f64 = 3e-4;
 /// Default Dormand–Prince absolute tolerance, m and m/s: contact
 /// deflections are ~0.04–1 µm, so 1e-12 m resolves them to 1e-4–1e-6.
 pub const DEFAULT_DOPRI_ATOL: f64 = 1e-12;
+/// Default Dormand–Prince step cap, s: well inside the ~95 µs a roller takes
+/// to cross a 1 mm outer-race fault at 2000 rpm, and under a third of the
+/// 15 kHz resonator's period.
+pub const DEFAULT_DOPRI_MAX_STEP_S: f64 = 2e-5;
+
+/// The integrator of a simulation that names none, and of every case file:
+/// Dormand–Prince at [`DEFAULT_DOPRI_RTOL`], [`DEFAULT_DOPRI_ATOL`] and
+/// [`DEFAULT_DOPRI_MAX_STEP_S`], chosen over RK4 by measured speed at
+/// equal (here, three times better) accuracy.
+pub fn default_integrator() -> Method {
+    let mut method = Method::dormand_prince(DEFAULT_DOPRI_RTOL, DEFAULT_DOPRI_ATOL);
+    if let Method::DormandPrince { max_step_s, .. } = &mut method {
+        *max_step_s = DEFAULT_DOPRI_MAX_STEP_S;
+    }
+    method
+}
 
 /// Additive measurement noise on the recorded channels.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -67,8 +86,8 @@ pub struct SimulationSpec {
     /// Output sampling rate, Hz.
     #[serde(default = "default_fs_hz")]
     pub fs_hz: f64,
-    /// Integrator.
-    #[serde(default)]
+    /// Integrator (default: [`default_integrator`]).
+    #[serde(default = "default_integrator")]
     pub integrator: Method,
     /// Optional measurement noise.
     #[serde(default)]
