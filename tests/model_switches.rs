@@ -1,12 +1,17 @@
 //! The model's fault edges as the solver sees them
 //! ([`OdeSystem::piece`]): the label changes exactly where the contact
 //! force jumps, for every fault kind under both variants, so a step the
-//! solver ends on a switch never holds part of the other side.
+//! solver ends on a switch never holds part of the other side; and no step
+//! is long enough to hold a whole passage over the fault.
 
 mod model_support;
 
 use axlebox::model::{BearingModel, FaultKind, Side, Variant, STATE_LEN};
-use axlebox::solver::OdeSystem;
+use axlebox::simulation::{
+    default_integrator, Simulation, SimulationSpec, DEFAULT_DOPRI_MAX_STEP_S,
+};
+use axlebox::solver::{Method, OdeSystem};
+use axlebox::speed::SpeedSpec;
 use model_support::eq25_model;
 
 /// Inner ring pushed down onto the outer ring by this much, m: deeper than
@@ -111,4 +116,58 @@ fn the_piece_changes_exactly_where_the_contact_force_jumps() {
             println!("{variant:?} {kind:?}: {jumps} of {EDGES} edges moved the force");
         }
     }
+}
+
+/// Dormand–Prince's step cap of a 7.5 s Eq. 25 run (2000 rpm at most) of
+/// `fault` with `width_mm`, as the simulation runs it.
+fn effective_cap_s(fault: FaultKind, width_mm: f64, method: Method) -> Option<f64> {
+    let spec = SimulationSpec {
+        bearing: "crh-axlebox".into(),
+        variant: Variant::Paper,
+        fault,
+        fault_size_mm: width_mm,
+        fault_bearing: Side::Right,
+        fault_angle_deg: None,
+        speed: SpeedSpec::Eq25,
+        duration_s: 7.5,
+        fs_hz: 51_200.0,
+        integrator: method,
+        noise: None,
+        seed: 0,
+    };
+    match Simulation::new(&spec).expect("spec").spec().integrator {
+        Method::DormandPrince { max_step_s, .. } => Some(max_step_s),
+        Method::Rk4 { .. } => None,
+    }
+}
+
+#[test]
+fn the_step_cap_stays_under_the_shortest_fault_passage() {
+    let cases_cap_s = DEFAULT_DOPRI_MAX_STEP_S;
+    // 0.2 mm outer fault at 2000 rpm: a roller is over it for 19.1 µs, less
+    // than the cases' 20 µs cap, which is lowered to 0.9 of it.
+    let cap = effective_cap_s(FaultKind::Outer, 0.2, default_integrator()).unwrap();
+    assert!((cap - 0.9 * 19.107e-6).abs() < 1e-9, "{cap}");
+    // Longer passages (1 mm: 95.5 µs) and a healthy bearing keep the cap,
+    // and so does an explicit cap already under the passage.
+    let kept = effective_cap_s(FaultKind::Outer, 1.0, default_integrator()).unwrap();
+    assert_eq!(kept, cases_cap_s);
+    let healthy = effective_cap_s(FaultKind::None, 1.0, default_integrator()).unwrap();
+    assert_eq!(healthy, cases_cap_s);
+    let mut tight = default_integrator();
+    if let Method::DormandPrince { max_step_s, .. } = &mut tight {
+        *max_step_s = 5e-6;
+    }
+    assert_eq!(effective_cap_s(FaultKind::Outer, 0.2, tight), Some(5e-6));
+    // With no cap at all, the passage sets it.
+    let uncapped = effective_cap_s(FaultKind::Inner, 0.2, Method::dormand_prince(1e-4, 1e-12));
+    assert!(
+        (uncapped.unwrap() - 0.9 * 25.177e-6).abs() < 1e-9,
+        "{uncapped:?}"
+    );
+    // RK4 does not look for edges; its method is left alone.
+    assert_eq!(
+        effective_cap_s(FaultKind::Outer, 0.2, Method::default()),
+        None
+    );
 }

@@ -16,7 +16,7 @@ use crate::speed::trig::sin_cos;
 
 /// How the fault's angular reference moves, resolved once at construction.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum FaultMotion {
+pub(crate) enum FaultMotion {
     /// Healthy.
     None,
     /// Race fault at a fixed angle (outer; inner under the paper's rule).
@@ -39,7 +39,7 @@ enum FaultMotion {
 pub struct BearingModel {
     params: ModelParams,
     fault: Fault,
-    fault_geometry: FaultGeometry,
+    pub(crate) fault_geometry: FaultGeometry,
     rules: ModelRules,
     speed: SpeedProfile,
     pub(crate) rollers: RollerSet,
@@ -47,8 +47,8 @@ pub struct BearingModel {
     /// Roller 1's angle is `roller_ratio`·φ (Eq. 5 with γ = k·φ).
     pub(crate) roller_ratio: f64,
     /// Roller spin per shaft radian relative to the cage (Eq. 15).
-    spin_ratio: f64,
-    motion: FaultMotion,
+    pub(crate) spin_ratio: f64,
+    pub(crate) motion: FaultMotion,
     /// cos(α − β): contact force into the inner ring (Eqs. 2–3).
     cos_inner: f64,
     /// cos(α + β): contact force into the outer ring (Eqs. 2–3).

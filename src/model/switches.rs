@@ -2,9 +2,10 @@
 //! its drop, and so the contact force, jumps (Eqs. 10, 12, 14). The solver
 //! ends its steps on them ([`crate::solver::OdeSystem::piece`]).
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use super::contact::DepthRule;
+use super::eom::FaultMotion;
 use super::{BearingModel, FaultKind};
 
 impl BearingModel {
@@ -65,6 +66,41 @@ impl BearingModel {
     }
 }
 
+impl BearingModel {
+    /// The shortest time between two fault edges at shaft speeds up to
+    /// `max_speed_rad_s`, s; `None` for a healthy bearing or a shaft at
+    /// rest.
+    ///
+    /// Every edge belongs to one passage: a roller over a race fault, or the
+    /// roller defect at one of its two contact phases (π/2, 3π/2). In the
+    /// angle the edge test reads, a passage is the fault's arc wide, and the
+    /// gap to the same bit's next passage is the rest of the turn (for a
+    /// roller defect, π less the arc); that angle turns at a fixed multiple
+    /// of the shaft angle (`rate` below). A solver step no longer than this
+    /// time cannot hold a whole passage, or a whole gap, between its ends,
+    /// so the piece label ([`Self::fault_edge_piece`]) differs across every
+    /// step that crosses an edge.
+    pub fn shortest_fault_passage_s(&self, max_speed_rad_s: f64) -> Option<f64> {
+        let arc_rad = self.fault_geometry.arc_rad;
+        // Radians of the tested angle per shaft radian, and the shortest
+        // stretch of it between two edges of the same bit.
+        let (rate, stretch_rad) = match self.motion {
+            FaultMotion::None => return None,
+            // The roller directions turn with the cage past a fixed centre.
+            FaultMotion::FixedRace { .. } => (self.roller_ratio, arc_rad.min(TAU - arc_rad)),
+            // The centre turns with the shaft, the rollers with the cage.
+            FaultMotion::TurningRace { .. } => {
+                (1.0 - self.roller_ratio, arc_rad.min(TAU - arc_rad))
+            }
+            // The defect's direction, tested against two phases π apart.
+            FaultMotion::RollerPosition { .. } => (self.roller_ratio, arc_rad.min(PI - arc_rad)),
+            FaultMotion::RollerSpin { .. } => (self.spin_ratio, arc_rad.min(PI - arc_rad)),
+        };
+        let angular_rate = rate.abs() * max_speed_rad_s;
+        (angular_rate > 0.0).then(|| stretch_rad / angular_rate)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -118,5 +154,77 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Scan step of the passage test, s: under 1/300 of the shortest
+    /// passage it checks (0.2 mm outer fault at 2000 rpm, 19.1 µs).
+    const PASSAGE_SCAN_S: f64 = 5e-8;
+    /// Scan length, s: two or more passages of each fault kind at 2000 rpm
+    /// (a roller passes an outer fault every 4.2 ms, a roller defect meets
+    /// a race every 5.3 ms).
+    const PASSAGE_SCAN_SPAN_S: f64 = 0.012;
+
+    #[test]
+    fn the_shortest_passage_is_the_shortest_stretch_between_edges_of_a_bit() {
+        let speed_rpm = 2000.0;
+        let speed_rad_s = speed_rpm * TAU / 60.0;
+        for variant in Variant::BOTH {
+            for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+                let m = BearingModel::new(
+                    ModelParams::crh_axlebox(),
+                    Fault::new(kind, 2e-4),
+                    variant,
+                    SpeedProfile::Constant { speed_rpm },
+                )
+                .expect("model");
+                let predicted_s = m.shortest_fault_passage_s(speed_rad_s).expect("a fault");
+                // When each bit of the label last changed, and the shortest
+                // stretch between two changes of one bit.
+                let mut changed_s = [f64::NAN; 64];
+                let mut shortest_s = f64::INFINITY;
+                let mut before = m.fault_edge_piece(0.0);
+                let scans = (PASSAGE_SCAN_SPAN_S / PASSAGE_SCAN_S) as usize;
+                for k in 1..=scans {
+                    let t_s = k as f64 * PASSAGE_SCAN_S;
+                    let now = m.fault_edge_piece(t_s);
+                    let mut flipped = before ^ now;
+                    while flipped != 0 {
+                        let bit = flipped.trailing_zeros() as usize;
+                        flipped &= flipped - 1;
+                        // NaN (no earlier change) compares false.
+                        shortest_s = shortest_s.min(t_s - changed_s[bit]);
+                        changed_s[bit] = t_s;
+                    }
+                    before = now;
+                }
+                let what = format!("{variant:?} {kind:?}");
+                assert!(shortest_s.is_finite(), "{what}: no whole passage seen");
+                assert!(
+                    (shortest_s - predicted_s).abs() <= 2.0 * PASSAGE_SCAN_S,
+                    "{what}: shortest stretch {shortest_s} s, predicted {predicted_s} s"
+                );
+            }
+        }
+    }
+
+    /// A healthy bearing has no passages, nor has a shaft at rest.
+    #[test]
+    fn no_passage_without_a_fault_or_without_speed() {
+        let healthy = BearingModel::new(
+            ModelParams::crh_axlebox(),
+            Fault::healthy(),
+            Variant::Paper,
+            SpeedProfile::Constant { speed_rpm: 1000.0 },
+        )
+        .expect("model");
+        assert_eq!(healthy.shortest_fault_passage_s(100.0), None);
+        let faulty = BearingModel::new(
+            ModelParams::crh_axlebox(),
+            Fault::new(FaultKind::Outer, 1e-3),
+            Variant::Paper,
+            SpeedProfile::Constant { speed_rpm: 1000.0 },
+        )
+        .expect("model");
+        assert_eq!(faulty.shortest_fault_passage_s(0.0), None);
     }
 }
