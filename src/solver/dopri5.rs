@@ -15,7 +15,7 @@ use super::dense::Dopri5Dense;
 use super::grid::Grid;
 use super::initial_step::initial_step;
 use super::method::DopriParams;
-use super::power::pow;
+use super::power::{pow, Powers};
 use super::sampled::{check_state, Stepper};
 use super::stats::Tally;
 use super::switch::{locate, Switch};
@@ -346,7 +346,10 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 self.after_reject = true;
                 continue;
             }
-            let err_ratio = pow(err, ALPHA);
+            // err^α now, and err^β too if the step is accepted: one
+            // logarithm for both.
+            let err_powers = Powers::new(err);
+            let err_ratio = err_powers.pow(ALPHA);
             if err <= 1.0 {
                 check_state(t_b, &self.y_b, self.runaway_bound)?;
                 let fac = (err_ratio / self.prev_err_pow / SAFETY)
@@ -355,7 +358,11 @@ impl<const N: usize> Stepper<N> for Dopri5Stepper<N> {
                 if self.after_reject {
                     h_new = h_new.min(h);
                 }
-                self.prev_err_pow = pow(err.max(MIN_PREV_ERR), BETA);
+                self.prev_err_pow = if err >= MIN_PREV_ERR {
+                    err_powers.pow(BETA)
+                } else {
+                    pow(MIN_PREV_ERR, BETA)
+                };
                 self.after_reject = false;
                 self.h_next = match switch {
                     // A step cut short says nothing of the step the next

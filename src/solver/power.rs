@@ -62,21 +62,68 @@ const EXP: [f64; 15] = [
 /// x^y for x ≥ 0, the same bits on every machine (see the module docs).
 /// 0^y is 0 and ∞^y is ∞ for y > 0; negative or NaN x gives NaN.
 pub(crate) fn pow(x: f64, y: f64) -> f64 {
-    if x.is_nan() || x < 0.0 || y.is_nan() {
-        return f64::NAN;
-    }
-    if y == 0.0 || x == 1.0 {
-        return 1.0;
-    }
-    if x == 0.0 || x == f64::INFINITY {
-        return if (y > 0.0) == (x == 0.0) {
-            0.0
+    Powers::new(x).pow(y)
+}
+
+/// A base x whose logarithm is taken once for several powers x^y: the
+/// controller raises each accepted step's error to two exponents, and the
+/// logarithm is half of a power's cost. `Powers::new(x).pow(y)` is
+/// [`pow`]`(x, y)` bit for bit (it is how `pow` is computed).
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Powers {
+    /// Negative or NaN x.
+    Nan,
+    One,
+    Zero,
+    Infinity,
+    /// Positive finite x ≠ 1, with ln x split as [`ln_parts`] gives it.
+    Finite {
+        ln_hi: f64,
+        ln_lo: f64,
+    },
+}
+
+impl Powers {
+    /// Prepares x ≥ 0.
+    pub(crate) fn new(x: f64) -> Self {
+        if x.is_nan() || x < 0.0 {
+            Powers::Nan
+        } else if x == 1.0 {
+            Powers::One
+        } else if x == 0.0 {
+            Powers::Zero
+        } else if x == f64::INFINITY {
+            Powers::Infinity
         } else {
-            f64::INFINITY
-        };
+            let (ln_hi, ln_lo) = ln_parts(x);
+            Powers::Finite { ln_hi, ln_lo }
+        }
     }
-    let (hi, lo) = ln_parts(x);
-    exp(y * hi + y * lo)
+
+    /// x^y.
+    pub(crate) fn pow(&self, y: f64) -> f64 {
+        match *self {
+            Powers::Nan => f64::NAN,
+            _ if y.is_nan() => f64::NAN,
+            _ if y == 0.0 => 1.0,
+            Powers::One => 1.0,
+            Powers::Zero => {
+                if y > 0.0 {
+                    0.0
+                } else {
+                    f64::INFINITY
+                }
+            }
+            Powers::Infinity => {
+                if y > 0.0 {
+                    f64::INFINITY
+                } else {
+                    0.0
+                }
+            }
+            Powers::Finite { ln_hi, ln_lo } => exp(y * ln_hi + y * ln_lo),
+        }
+    }
 }
 
 /// ln x as (e·LN2_HI, ln m + e·LN2_LO) for a positive finite x: the big
@@ -181,6 +228,32 @@ mod tests {
             }
         }
         eprintln!("worst relative error / (1 + |t|): {worst:e}");
+    }
+
+    #[test]
+    fn one_logarithm_gives_each_powers_bits() {
+        // pow as it was, with the logarithm taken inside: the oracle.
+        let direct = |x: f64, y: f64| {
+            let (hi, lo) = ln_parts(x);
+            exp(y * hi + y * lo)
+        };
+        let mut x = 1e-12;
+        while x < 1e3 {
+            let base = Powers::new(x);
+            for y in [0.17, 0.04, 0.2, -0.75] {
+                if x != 1.0 {
+                    assert_eq!(base.pow(y).to_bits(), direct(x, y).to_bits(), "{x:e}^{y}");
+                }
+                assert_eq!(base.pow(y).to_bits(), pow(x, y).to_bits());
+            }
+            x *= 1.013_7;
+        }
+        for x in [0.0, 1.0, f64::INFINITY, -2.0, f64::NAN, 5e-324] {
+            for y in [0.2, -0.2, 0.0, f64::NAN] {
+                let (a, b) = (Powers::new(x).pow(y), pow(x, y));
+                assert!(a.to_bits() == b.to_bits(), "{x}^{y}: {a} vs {b}");
+            }
+        }
     }
 
     #[test]
