@@ -64,9 +64,7 @@ impl BearingModel {
             }
         }
     }
-}
 
-impl BearingModel {
     /// The shortest time between two fault edges at shaft speeds up to
     /// `max_speed_rad_s`, s; `None` for a healthy bearing or a shaft at
     /// rest.
@@ -191,7 +189,7 @@ mod tests {
                     while flipped != 0 {
                         let bit = flipped.trailing_zeros() as usize;
                         flipped &= flipped - 1;
-                        // NaN (no earlier change) compares false.
+                        // No earlier change: NaN, which `min` ignores.
                         shortest_s = shortest_s.min(t_s - changed_s[bit]);
                         changed_s[bit] = t_s;
                     }
