@@ -113,17 +113,14 @@ impl WavSink {
                 expected: self.channels,
             });
         }
-        // The scan that names the column runs only when one is bad.
-        if !frame.iter().fold(true, |ok, v| ok & v.is_finite()) {
-            if let Some((column, &value)) = frame.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                return Err(WriteError::NonFinite {
-                    path: self.file.path().to_path_buf(),
-                    what: "frame",
-                    index: self.frames,
-                    column,
-                    value: f64::from(value),
-                });
-            }
+        if let Some((column, &value)) = frame.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(WriteError::NonFinite {
+                path: self.file.path().to_path_buf(),
+                what: "frame",
+                index: self.frames,
+                column,
+                value: f64::from(value),
+            });
         }
         if self.frames >= self.max_frames {
             return Err(WriteError::TooLarge {

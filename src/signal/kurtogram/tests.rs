@@ -1,6 +1,7 @@
 //! Tests of the fast kurtogram: the blocked split against the obvious
-//! loop, the band of ringing impacts found anywhere in the spectrum, and
-//! the streamed first level against whole nodes.
+//! loop, the band of ringing impacts found anywhere in the spectrum, the
+//! streamed first level against whole nodes, and white noise's near-zero
+//! kurtosis.
 
 use super::*;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
