@@ -10,7 +10,7 @@ use axlebox::model::{BearingModel, FaultKind, Side, Variant, STATE_LEN};
 use axlebox::simulation::{
     default_integrator, Simulation, SimulationSpec, DEFAULT_DOPRI_MAX_STEP_S,
 };
-use axlebox::solver::{Method, OdeSystem};
+use axlebox::solver::{integrate_sampled, Method, OdeSystem};
 use axlebox::speed::SpeedSpec;
 use model_support::eq25_model;
 
@@ -118,9 +118,19 @@ fn the_piece_changes_exactly_where_the_contact_force_jumps() {
     }
 }
 
-/// Dormand–Prince's step cap of a 7.5 s Eq. 25 run (2000 rpm at most) of
-/// `fault` with `width_mm`, as the simulation runs it.
-fn effective_cap_s(fault: FaultKind, width_mm: f64, method: Method) -> Option<f64> {
+/// How far a step's length t_b − t_a can sit from the step asked for, s:
+/// an ulp of t near 3 s is 4.4e-16 s.
+const STEP_ROUNDING_S: f64 = 1e-15;
+
+/// The longest accepted step of the first `duration_s` of an Eq. 25 run
+/// with `fault` of `width_mm` integrated by `method`, and the model's
+/// shortest piece over it, s.
+fn longest_step_and_shortest_piece_s(
+    fault: FaultKind,
+    width_mm: f64,
+    method: Method,
+    (t0_s, duration_s): (f64, f64),
+) -> (f64, f64) {
     let spec = SimulationSpec {
         bearing: "crh-axlebox".into(),
         variant: Variant::Paper,
@@ -131,43 +141,55 @@ fn effective_cap_s(fault: FaultKind, width_mm: f64, method: Method) -> Option<f6
         speed: SpeedSpec::Eq25,
         duration_s: 7.5,
         fs_hz: 51_200.0,
-        integrator: method,
+        integrator: method.clone(),
         noise: None,
         seed: 0,
     };
-    match Simulation::new(&spec).expect("spec").spec().integrator {
-        Method::DormandPrince { max_step_s, .. } => Some(max_step_s),
-        Method::Rk4 { .. } => None,
-    }
+    let sim = Simulation::new(&spec).expect("spec");
+    let model = sim.model();
+    let y0 = model.equilibrium(t0_s).expect("equilibrium");
+    let n = (duration_s * spec.fs_hz) as usize;
+    let stats = integrate_sampled(model, &method, y0, t0_s, spec.fs_hz, n, |_| Ok::<_, ()>(()))
+        .expect("integrates");
+    let t1_s = t0_s + (n - 1) as f64 / spec.fs_hz;
+    (stats.max_step_s, model.shortest_piece_s(t0_s, t1_s))
 }
 
 #[test]
-fn the_step_cap_stays_under_the_shortest_fault_passage() {
-    let cases_cap_s = DEFAULT_DOPRI_MAX_STEP_S;
-    // 0.2 mm outer fault at 2000 rpm: a roller is over it for 19.1 µs, less
-    // than the cases' 20 µs cap, which is lowered to 0.9 of it.
-    let cap = effective_cap_s(FaultKind::Outer, 0.2, default_integrator()).unwrap();
-    assert!((cap - 0.9 * 19.107e-6).abs() < 1e-9, "{cap}");
-    // Longer passages (1 mm: 95.5 µs) and a healthy bearing keep the cap,
-    // and so does an explicit cap already under the passage.
-    let kept = effective_cap_s(FaultKind::Outer, 1.0, default_integrator()).unwrap();
-    assert_eq!(kept, cases_cap_s);
-    let healthy = effective_cap_s(FaultKind::None, 1.0, default_integrator()).unwrap();
-    assert_eq!(healthy, cases_cap_s);
-    let mut tight = default_integrator();
-    if let Method::DormandPrince { max_step_s, .. } = &mut tight {
-        *max_step_s = 5e-6;
-    }
-    assert_eq!(effective_cap_s(FaultKind::Outer, 0.2, tight), Some(5e-6));
-    // With no cap at all, the passage sets it.
-    let uncapped = effective_cap_s(FaultKind::Inner, 0.2, Method::dormand_prince(1e-4, 1e-12));
+fn no_step_is_longer_than_the_shortest_fault_passage() {
+    // Around the 2000 rpm peak of Eq. 25 (t = 3 s): a roller is over a
+    // 0.2 mm outer fault for 19.1 µs, less than the cases' 20 µs cap, and
+    // over a 0.2 mm inner fault for 25.2 µs.
+    let around_peak = (2.95, 0.1);
+    let (longest, piece) =
+        longest_step_and_shortest_piece_s(FaultKind::Outer, 0.2, default_integrator(), around_peak);
+    assert!((piece - 19.107e-6).abs() < 1e-9, "{piece}");
+    assert!(longest < piece, "{longest} s against {piece} s");
+    // The cap is what held it (0.9 of the passage; a step is t_b − t_a,
+    // exact to an ulp of t).
     assert!(
-        (uncapped.unwrap() - 0.9 * 25.177e-6).abs() < 1e-9,
-        "{uncapped:?}"
+        (longest - 0.9 * piece).abs() < 1e-15,
+        "{longest} s against {piece} s"
     );
-    // RK4 does not look for edges; its method is left alone.
-    assert_eq!(
-        effective_cap_s(FaultKind::Outer, 0.2, Method::default()),
-        None
+    // With no cap at all, the passage alone bounds the step.
+    let (longest, piece) = longest_step_and_shortest_piece_s(
+        FaultKind::Inner,
+        0.2,
+        Method::dormand_prince(3e-4, 1e-12),
+        around_peak,
     );
+    assert!((piece - 25.177e-6).abs() < 1e-9, "{piece}");
+    assert!(longest < piece, "{longest} s against {piece} s");
+    // A longer passage (1 mm: 95.5 µs) leaves the cases' cap in force, and
+    // a healthy bearing has no pieces.
+    let (longest, piece) =
+        longest_step_and_shortest_piece_s(FaultKind::Outer, 1.0, default_integrator(), around_peak);
+    assert!((piece - 95.53e-6).abs() < 1e-8, "{piece}");
+    assert!(
+        longest <= DEFAULT_DOPRI_MAX_STEP_S + STEP_ROUNDING_S,
+        "{longest}"
+    );
+    let (_, piece) =
+        longest_step_and_shortest_piece_s(FaultKind::None, 1.0, default_integrator(), around_peak);
+    assert_eq!(piece, f64::INFINITY);
 }

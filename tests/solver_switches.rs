@@ -1,6 +1,8 @@
 //! Switches located by the adaptive solver ([`OdeSystem::piece`]): an
 //! oscillator driven by a square wave, whose every edge is a jump of the
-//! force like a roller meeting a fault edge, against its closed form.
+//! force like a roller meeting a fault edge, against its closed form; and
+//! a train of short pulses, which the solver steps over unseen unless the
+//! system bounds its pieces ([`OdeSystem::shortest_piece_s`]).
 
 use std::f64::consts::TAU;
 
@@ -166,4 +168,119 @@ fn located_edges_cost_no_rejection_and_stay_accurate() {
         "{located:?} vs {homed:?}"
     );
     assert!(located_err <= homed_err, "{located_err:e} vs {homed_err:e}");
+}
+
+/// ẍ = a during pulses of width w every T (from t₁), else 0; labelled
+/// like a roller over a fault: 1 on a pulse, 0 off it, so a step holding a
+/// whole pulse shows the same label at both ends.
+struct PulseDriven {
+    accel_m_s2: f64,
+    first_pulse_s: f64,
+    period_s: f64,
+    width_s: f64,
+    /// Whether the system tells the solver how short a piece can be.
+    bound: Bound,
+}
+
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Bound {
+    Given,
+    Withheld,
+}
+
+impl PulseDriven {
+    fn on(&self, t_s: f64) -> bool {
+        t_s >= self.first_pulse_s && (t_s - self.first_pulse_s) % self.period_s < self.width_s
+    }
+
+    /// Exact velocity at `t_s` from rest: a times the time spent on pulses.
+    fn velocity_m_s(&self, t_s: f64) -> f64 {
+        if t_s < self.first_pulse_s {
+            return 0.0;
+        }
+        let since = t_s - self.first_pulse_s;
+        let whole = (since / self.period_s).floor();
+        let partial = (since - whole * self.period_s).min(self.width_s);
+        self.accel_m_s2 * (whole * self.width_s + partial)
+    }
+}
+
+impl OdeSystem<2> for PulseDriven {
+    fn rhs(&self, t_s: f64, y: &[f64; 2], dydt: &mut [f64; 2]) {
+        dydt[0] = y[1];
+        dydt[1] = if self.on(t_s) { self.accel_m_s2 } else { 0.0 };
+    }
+
+    fn has_switches(&self) -> bool {
+        true
+    }
+
+    fn piece(&self, t_s: f64) -> u64 {
+        u64::from(self.on(t_s))
+    }
+
+    fn shortest_piece_s(&self, _t0_s: f64, _t1_s: f64) -> f64 {
+        match self.bound {
+            Bound::Given => self.width_s.min(self.period_s - self.width_s),
+            Bound::Withheld => f64::INFINITY,
+        }
+    }
+}
+
+/// How far a step's length t_b − t_a can sit from the step asked for, s:
+/// an ulp of t at 0.2 s is 2.8e-17 s.
+const STEP_ROUNDING_S: f64 = 1e-15;
+/// Velocity error allowed with every pulse integrated, in pulses: f is
+/// constant on each piece, so only rounding remains (6e-12 measured).
+const PULSE_ROUNDING: f64 = 1e-9;
+
+/// Velocity error at the end of 0.2 s (27 pulses of 100 µs every 7.3 ms)
+/// sampled at 100 Hz, in units of one pulse's velocity change, and the
+/// integrator's figures.
+fn pulse_run(bound: Bound) -> (f64, Stats) {
+    let system = PulseDriven {
+        accel_m_s2: 1.0,
+        first_pulse_s: 0.001_234_5,
+        period_s: 0.0073,
+        width_s: 1e-4,
+        bound,
+    };
+    let (fs_hz, samples) = (100.0, 21);
+    let mut last = (0.0, 0.0);
+    let stats = integrate_sampled(
+        &system,
+        &Method::dormand_prince(1e-6, 1e-12),
+        [0.0, 0.0],
+        0.0,
+        fs_hz,
+        samples,
+        |s| {
+            last = (s.t_s, s.y[1]);
+            Ok::<(), ()>(())
+        },
+    )
+    .expect("integration");
+    let pulse_m_s = system.accel_m_s2 * system.width_s;
+    (
+        (last.1 - system.velocity_m_s(last.0)).abs() / pulse_m_s,
+        stats,
+    )
+}
+
+#[test]
+fn no_step_holds_a_whole_piece_when_the_system_bounds_them() {
+    // Between pulses f is constant, so the error control lets the step
+    // grow tenfold a step: without the bound a step soon spans a whole
+    // pulse, both ends off it, and the pulse is lost.
+    let (withheld_err, withheld) = pulse_run(Bound::Withheld);
+    assert!(withheld.max_step_s > 1e-4, "{withheld:?}");
+    assert!(
+        withheld_err >= 1.0,
+        "a pulse should have been missed: {withheld_err}"
+    );
+    // With it, every step is under 0.9 of the pulse and every pulse is
+    // integrated whole (the velocity is exact to rounding).
+    let (given_err, given) = pulse_run(Bound::Given);
+    assert!(given.max_step_s <= 0.9e-4 + STEP_ROUNDING_S, "{given:?}");
+    assert!(given_err < PULSE_ROUNDING, "{given_err}");
 }

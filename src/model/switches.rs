@@ -8,6 +8,13 @@ use super::contact::DepthRule;
 use super::eom::FaultMotion;
 use super::{BearingModel, FaultKind};
 
+/// How often the speed is read to find its maximum over an integration, Hz.
+/// Between two reads a smooth profile can rise above the larger by about
+/// (π·f·Δt)²/2 of its swing, under 0.05 % for a 10 Hz oscillation; the
+/// solver's step keeps a 10 % margin below the bound
+/// (`solver::switch::PIECE_STEP_FRACTION`).
+const MAX_SPEED_SCAN_HZ: f64 = 1000.0;
+
 impl BearingModel {
     /// Whether the model has fault edges: any fault (a validated fault has a
     /// positive depth).
@@ -77,7 +84,8 @@ impl BearingModel {
     /// of the shaft angle (`rate` below). A solver step no longer than this
     /// time cannot hold a whole passage, or a whole gap, between its ends,
     /// so the piece label ([`Self::fault_edge_piece`]) differs across every
-    /// step that crosses an edge.
+    /// step that crosses an edge: the model's
+    /// [`OdeSystem::shortest_piece_s`](crate::solver::OdeSystem::shortest_piece_s).
     pub fn shortest_fault_passage_s(&self, max_speed_rad_s: f64) -> Option<f64> {
         let arc_rad = self.fault_geometry.arc_rad;
         // Radians of the tested angle per shaft radian, and the shortest
@@ -96,6 +104,18 @@ impl BearingModel {
         };
         let angular_rate = rate.abs() * max_speed_rad_s;
         (angular_rate > 0.0).then(|| stretch_rad / angular_rate)
+    }
+
+    /// [`Self::shortest_fault_passage_s`] at the profile's fastest speed
+    /// in [`t0_s`, `t1_s`], read every 1/[`MAX_SPEED_SCAN_HZ`] and at both
+    /// ends.
+    pub(crate) fn shortest_fault_passage_between_s(&self, t0_s: f64, t1_s: f64) -> Option<f64> {
+        let scans = ((t1_s - t0_s) * MAX_SPEED_SCAN_HZ).ceil().max(0.0) as usize;
+        let max_speed_rad_s = (0..=scans)
+            .map(|i| (t0_s + i as f64 / MAX_SPEED_SCAN_HZ).min(t1_s))
+            .map(|t_s| self.speed().state(t_s).speed_rad_s.abs())
+            .fold(0.0, f64::max);
+        self.shortest_fault_passage_s(max_speed_rad_s)
     }
 }
 

@@ -7,7 +7,6 @@ mod noise;
 mod output;
 mod run;
 mod spec;
-mod step_cap;
 mod truth;
 
 pub use channels::{channel_index, ChannelInfo, ACCELERATION_CHANNELS, CHANNELS, CHANNEL_COUNT};

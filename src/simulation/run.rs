@@ -3,7 +3,6 @@
 use indicatif::ProgressBar;
 
 use super::channels::{frame, CHANNEL_COUNT};
-use super::step_cap::capped_to_fault_passages;
 use super::{SimulationError, SimulationSpec};
 use crate::bearing::{resolve_bearing, CharacteristicOrders};
 use crate::model::{BearingModel, FaultSpec, ModelParams, SampledBearings, STATE_LEN};
@@ -25,8 +24,6 @@ pub struct Simulation {
 
 impl Simulation {
     /// Checks `spec`, builds the model and solves its static equilibrium.
-    /// Dormand–Prince's step cap is held under the shortest fault passage
-    /// of the run, so that no step can hold a whole one (`step_cap.rs`).
     pub fn new(spec: &SimulationSpec) -> Result<Self, SimulationError> {
         let invalid = |field: &'static str, rule: String| SimulationError::Invalid { field, rule };
         if !(spec.duration_s.is_finite() && spec.duration_s > 0.0) {
@@ -76,10 +73,8 @@ impl Simulation {
                 "gives fewer than two samples at fs_hz".into(),
             ));
         }
-        let mut spec = spec.clone();
-        spec.integrator = capped_to_fault_passages(&spec.integrator, &model, spec.duration_s);
         Ok(Self {
-            spec,
+            spec: spec.clone(),
             model,
             y0,
             n_samples,
@@ -96,9 +91,7 @@ impl Simulation {
         self
     }
 
-    /// The request this simulation was built from, with Dormand–Prince's
-    /// step cap lowered where a fault passage is shorter (`step_cap.rs`):
-    /// what actually runs, and what the sidecar records.
+    /// The request this simulation was built from.
     pub fn spec(&self) -> &SimulationSpec {
         &self.spec
     }

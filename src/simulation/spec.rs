@@ -21,8 +21,8 @@ pub const DEFAULT_DOPRI_RTOL: f64 = 3e-4;
 pub const DEFAULT_DOPRI_ATOL: f64 = 1e-12;
 /// Default Dormand–Prince step cap, s: well inside the ~95 µs a roller takes
 /// to cross a 1 mm outer-race fault at 2000 rpm, and under a third of the
-/// 15 kHz resonator's period. A run whose fastest fault passage is shorter
-/// gets a lower cap ([`super::Simulation::new`]).
+/// 15 kHz resonator's period. Where a fault passage is shorter, the solver
+/// lowers the cap below it (`OdeSystem::shortest_piece_s`).
 pub const DEFAULT_DOPRI_MAX_STEP_S: f64 = 2e-5;
 
 /// The integrator of a simulation that names none, and of every case file:

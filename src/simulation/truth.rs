@@ -67,6 +67,9 @@ pub struct SolverSummary {
     pub rhs_evals: u64,
     /// Mean accepted step, s.
     pub mean_step_s: f64,
+    /// Longest accepted step, s: within the spec's cap, and within the cap
+    /// the solver sets below the shortest fault passage.
+    pub max_step_s: f64,
 }
 
 /// The order of the line a fault of `kind` produces under `variant`.
@@ -135,6 +138,7 @@ impl Sidecar {
                 rejected: summary.stats.rejected,
                 rhs_evals: summary.stats.rhs_evals,
                 mean_step_s: summary.stats.mean_step_s,
+                max_step_s: summary.stats.max_step_s,
             },
             noise_rms_at_max_speed_m_s2: summary.noise_rms_at_max_speed_m_s2.clone(),
         }

@@ -7,6 +7,7 @@ use super::grid::Grid;
 use super::method::{check_dopri, check_rk4_step, check_runaway, Method};
 use super::rk4::Rk4Stepper;
 use super::stats::{Stats, Tally};
+use super::switch::piece_step_cap;
 use super::{OdeSystem, SolverError};
 
 /// One output sample.
@@ -92,7 +93,9 @@ pub(crate) fn check_state<const N: usize, E>(
 /// step ends after the last sample time, so `rhs` is never called beyond it.
 /// When the system labels the pieces of f ([`OdeSystem::has_switches`]),
 /// Dormand–Prince ends each step on the switch it would cross and starts the
-/// next just past it (`switch.rs`); RK4 keeps its fixed grid.
+/// next just past it, and keeps its steps shorter than the system's
+/// shortest piece ([`OdeSystem::shortest_piece_s`], `switch.rs`); RK4 keeps
+/// its fixed grid.
 /// The hot loop is allocation-free and statically dispatched.
 ///
 /// # Errors
@@ -214,7 +217,8 @@ where
             min_step_s,
             ..
         } => {
-            let params = check_dopri(*rtol, atol, *max_step_s, *initial_step_s, *min_step_s)?;
+            let max_step_s = piece_step_cap(system, *max_step_s, t0_s, grid.time(n_samples - 1));
+            let params = check_dopri(*rtol, atol, max_step_s, *initial_step_s, *min_step_s)?;
             let stepper = Dopri5Stepper::new(system, params, bound, t0_s, &y0, &f0, &mut tally);
             drive(system, stepper, &grid, &mut tally, on_sample)?;
         }

@@ -30,6 +30,28 @@ pub(crate) struct Switch {
     pub after_s: f64,
 }
 
+/// Fraction of the system's shortest piece ([`OdeSystem::shortest_piece_s`])
+/// a step may span. A step no longer than a piece cannot hold a whole one;
+/// the other 10 % keeps clear of the ways a step grows past its request
+/// (the last step stretched by up to 1 %, a step end snapped onto a sample
+/// time by up to 1 ppm) and of a bound read from a sampled speed.
+pub(crate) const PIECE_STEP_FRACTION: f64 = 0.9;
+
+/// `max_step_s` lowered, for a system with switches, to
+/// [`PIECE_STEP_FRACTION`] of its shortest piece over [`t0_s`, `t1_s`].
+pub(crate) fn piece_step_cap<S: OdeSystem<N>, const N: usize>(
+    system: &S,
+    max_step_s: f64,
+    t0_s: f64,
+    t1_s: f64,
+) -> f64 {
+    if system.has_switches() {
+        max_step_s.min(PIECE_STEP_FRACTION * system.shortest_piece_s(t0_s, t1_s))
+    } else {
+        max_step_s
+    }
+}
+
 /// A switch in (`t_a_s`, `t_b_s`], given that the piece at `t_a_s` is
 /// `piece_a` and the piece at `t_b_s` is another: bisection down to two
 /// adjacent doubles (~35 halvings of a 20 µs step at t ≈ 5 s).
@@ -38,7 +60,8 @@ pub(crate) struct Switch {
 /// roller entering and leaving a narrow fault inside one step), it is one of
 /// them and [t_a, before] may hold others whose net change is nil; the
 /// error control still guards such a step, as it guards every step of a
-/// system without labels.
+/// system without labels. A step that held a whole piece would show no
+/// change at all: [`piece_step_cap`] keeps steps shorter than that.
 #[inline]
 pub(crate) fn locate<S: OdeSystem<N>, const N: usize>(
     system: &S,

@@ -53,4 +53,15 @@ pub trait OdeSystem<const N: usize> {
     fn piece(&self, _t_s: f64) -> u64 {
         0
     }
+
+    /// A lower bound on how long f stays on one piece, or off it, anywhere
+    /// in [`t0_s`, `t1_s`], s: the shortest time between two switches that
+    /// a label bit can show. The stepper compares the labels of a step's
+    /// two ends only, so a step longer than a whole piece could hold two
+    /// switches that cancel; it therefore caps its step below this
+    /// (`switch.rs`). Read once per integration, only when
+    /// [`Self::has_switches`]. Defaults to no bound.
+    fn shortest_piece_s(&self, _t0_s: f64, _t1_s: f64) -> f64 {
+        f64::INFINITY
+    }
 }

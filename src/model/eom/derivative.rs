@@ -47,6 +47,11 @@ impl OdeSystem<STATE_LEN> for BearingModel {
     fn piece(&self, t_s: f64) -> u64 {
         self.fault_edge_piece(t_s)
     }
+
+    fn shortest_piece_s(&self, t0_s: f64, t1_s: f64) -> f64 {
+        self.shortest_fault_passage_between_s(t0_s, t1_s)
+            .unwrap_or(f64::INFINITY)
+    }
 }
 
 /// Which derivative a call computes.
