@@ -9,8 +9,8 @@ mod model_support;
 use axlebox::model::{
     BearingModel, Dof, FaultKind, SampledBearings, Side, Variant, STATE_LEN, VELOCITY_OFFSET,
 };
-use axlebox::simulation::{channel_index, Simulation, SimulationSpec};
-use axlebox::solver::{Method, OdeSystem};
+use axlebox::simulation::{channel_index, Simulation, SimulationSpec, CHANNEL_COUNT};
+use axlebox::solver::{Method, OdeSystem, Stats};
 use axlebox::speed::SpeedSpec;
 use indicatif::ProgressBar;
 use model_support::{eq25_model, FAULT_SETUPS};
@@ -88,35 +88,45 @@ fn restricted_samples_keep_the_full_bits() {
     }
 }
 
-#[test]
-fn the_default_sample_keeps_every_sensor_channel_of_the_full_one() {
-    let spec = SimulationSpec {
+/// A short Eq. 25 run of `fault` on the right bearing at 51.2 kHz, from
+/// rest at equilibrium.
+fn short_run(variant: Variant, fault: FaultKind, duration_s: f64) -> SimulationSpec {
+    SimulationSpec {
         bearing: "crh-axlebox".into(),
-        variant: Variant::Consistent,
-        fault: FaultKind::Inner,
+        variant,
+        fault,
         fault_size_mm: 1.0,
         fault_bearing: Side::Right,
         fault_angle_deg: None,
         speed: SpeedSpec::Eq25,
-        duration_s: 0.4,
+        duration_s,
         fs_hz: 51_200.0,
         integrator: Method::dormand_prince(1e-4, 1e-12),
         noise: None,
         seed: 0,
-    };
-    let record = |sampled: SampledBearings| {
-        let sim = Simulation::new(&spec)
-            .expect("spec")
-            .with_sampled_bearings(sampled);
-        let mut frames = Vec::new();
-        let stats = sim
-            .run(&ProgressBar::hidden(), |_, f| {
-                frames.push(f.map(f64::to_bits));
-                Ok(())
-            })
-            .expect("runs");
-        (frames, stats)
-    };
+    }
+}
+
+/// Every frame of `spec`'s record, as bits, with samples restricted to
+/// `sampled`, and the integrator's figures.
+fn record(spec: &SimulationSpec, sampled: SampledBearings) -> (Vec<[u64; CHANNEL_COUNT]>, Stats) {
+    let sim = Simulation::new(spec)
+        .expect("spec")
+        .with_sampled_bearings(sampled);
+    let mut frames = Vec::new();
+    let stats = sim
+        .run(&ProgressBar::hidden(), |_, f| {
+            frames.push(f.map(f64::to_bits));
+            Ok(())
+        })
+        .expect("runs");
+    (frames, stats)
+}
+
+#[test]
+fn the_default_sample_keeps_every_sensor_channel_of_the_full_one() {
+    let spec = short_run(Variant::Consistent, FaultKind::Inner, 0.4);
+    let record = |sampled| record(&spec, sampled);
     let (default, stats_default) = record(SampledBearings::default());
     let (full, stats_full) = record(SampledBearings::Full);
     assert_eq!(SampledBearings::default(), SampledBearings::Both);
@@ -129,33 +139,8 @@ fn the_default_sample_keeps_every_sensor_channel_of_the_full_one() {
 
 #[test]
 fn a_simulation_restricted_to_the_right_bearing_keeps_its_channels() {
-    let spec = SimulationSpec {
-        bearing: "crh-axlebox".into(),
-        variant: Variant::Paper,
-        fault: FaultKind::Outer,
-        fault_size_mm: 1.0,
-        fault_bearing: Side::Right,
-        fault_angle_deg: None,
-        speed: SpeedSpec::Eq25,
-        duration_s: 0.6,
-        fs_hz: 51_200.0,
-        integrator: Method::dormand_prince(1e-4, 1e-12),
-        noise: None,
-        seed: 0,
-    };
-    let record = |sampled: SampledBearings| {
-        let sim = Simulation::new(&spec)
-            .expect("spec")
-            .with_sampled_bearings(sampled);
-        let mut frames = Vec::new();
-        let stats = sim
-            .run(&ProgressBar::hidden(), |_, f| {
-                frames.push(*f);
-                Ok(())
-            })
-            .expect("runs");
-        (frames, stats)
-    };
+    let spec = short_run(Variant::Paper, FaultKind::Outer, 0.6);
+    let record = |sampled| record(&spec, sampled);
     let (all, stats_all) = record(SampledBearings::Both);
     let (right, stats_right) = record(SampledBearings::RightOnly);
     assert_eq!(
@@ -169,17 +154,15 @@ fn a_simulation_restricted_to_the_right_bearing_keeps_its_channels() {
         "shaft_speed_rpm",
     ] {
         let c = channel_index(name).expect("channel");
-        assert!(
-            all.iter()
-                .zip(&right)
-                .all(|(a, b)| a[c].to_bits() == b[c].to_bits()),
-            "{name}"
-        );
+        assert!(all.iter().zip(&right).all(|(a, b)| a[c] == b[c]), "{name}");
     }
     let left = channel_index("left_outer_y_m_s2").expect("channel");
     // Sample 0 and samples on step ends carry the step's full derivative;
     // the others, most of them, are NaN.
-    let nan = right.iter().filter(|f| f[left].is_nan()).count();
+    let nan = right
+        .iter()
+        .filter(|f| f64::from_bits(f[left]).is_nan())
+        .count();
     assert!(
         nan > right.len() / 2,
         "{nan} of {} left samples NaN",

@@ -7,11 +7,10 @@
 mod model_support;
 
 use axlebox::model::{BearingModel, FaultKind, Side, Variant, STATE_LEN};
-use axlebox::simulation::{
-    default_integrator, Simulation, SimulationSpec, DEFAULT_DOPRI_MAX_STEP_S,
-};
+use axlebox::model::{Fault, ModelParams};
+use axlebox::simulation::{default_integrator, DEFAULT_DOPRI_MAX_STEP_S};
 use axlebox::solver::{integrate_sampled, Method, OdeSystem};
-use axlebox::speed::SpeedSpec;
+use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 use model_support::eq25_model;
 
 /// Inner ring pushed down onto the outer ring by this much, m: deeper than
@@ -122,36 +121,33 @@ fn the_piece_changes_exactly_where_the_contact_force_jumps() {
 /// an ulp of t near 3 s is 4.4e-16 s.
 const STEP_ROUNDING_S: f64 = 1e-15;
 
-/// The longest accepted step of the first `duration_s` of an Eq. 25 run
-/// with `fault` of `width_mm` integrated by `method`, and the model's
-/// shortest piece over it, s.
+/// The longest accepted step of `span_s` (start, length) of an Eq. 25 run
+/// with a `fault` `width_m` wide on the right bearing, integrated by
+/// `method` and sampled at 51.2 kHz, and the model's shortest piece over
+/// it, s.
 fn longest_step_and_shortest_piece_s(
     fault: FaultKind,
-    width_mm: f64,
+    width_m: f64,
     method: Method,
     (t0_s, duration_s): (f64, f64),
 ) -> (f64, f64) {
-    let spec = SimulationSpec {
-        bearing: "crh-axlebox".into(),
-        variant: Variant::Paper,
-        fault,
-        fault_size_mm: width_mm,
-        fault_bearing: Side::Right,
-        fault_angle_deg: None,
-        speed: SpeedSpec::Eq25,
-        duration_s: 7.5,
-        fs_hz: 51_200.0,
-        integrator: method.clone(),
-        noise: None,
-        seed: 0,
+    let fault = match fault {
+        FaultKind::None => Fault::healthy(),
+        kind => Fault::new(kind, width_m),
     };
-    let sim = Simulation::new(&spec).expect("spec");
-    let model = sim.model();
+    let model = BearingModel::new(
+        ModelParams::crh_axlebox(),
+        fault,
+        Variant::Paper,
+        SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
+    )
+    .expect("model");
     let y0 = model.equilibrium(t0_s).expect("equilibrium");
-    let n = (duration_s * spec.fs_hz) as usize;
-    let stats = integrate_sampled(model, &method, y0, t0_s, spec.fs_hz, n, |_| Ok::<_, ()>(()))
+    let fs_hz = 51_200.0;
+    let n = (duration_s * fs_hz) as usize;
+    let stats = integrate_sampled(&model, &method, y0, t0_s, fs_hz, n, |_| Ok::<_, ()>(()))
         .expect("integrates");
-    let t1_s = t0_s + (n - 1) as f64 / spec.fs_hz;
+    let t1_s = t0_s + (n - 1) as f64 / fs_hz;
     (stats.max_step_s, model.shortest_piece_s(t0_s, t1_s))
 }
 
@@ -161,8 +157,12 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
     // 0.2 mm outer fault for 19.1 µs, less than the cases' 20 µs cap, and
     // over a 0.2 mm inner fault for 25.2 µs.
     let around_peak = (2.95, 0.1);
-    let (longest, piece) =
-        longest_step_and_shortest_piece_s(FaultKind::Outer, 0.2, default_integrator(), around_peak);
+    let (longest, piece) = longest_step_and_shortest_piece_s(
+        FaultKind::Outer,
+        2e-4,
+        default_integrator(),
+        around_peak,
+    );
     assert!((piece - 19.107e-6).abs() < 1e-9, "{piece}");
     assert!(longest < piece, "{longest} s against {piece} s");
     // The cap is what held it (0.9 of the passage; a step is t_b − t_a,
@@ -174,7 +174,7 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
     // With no cap at all, the passage alone bounds the step.
     let (longest, piece) = longest_step_and_shortest_piece_s(
         FaultKind::Inner,
-        0.2,
+        2e-4,
         Method::dormand_prince(3e-4, 1e-12),
         around_peak,
     );
@@ -182,14 +182,18 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
     assert!(longest < piece, "{longest} s against {piece} s");
     // A longer passage (1 mm: 95.5 µs) leaves the cases' cap in force, and
     // a healthy bearing has no pieces.
-    let (longest, piece) =
-        longest_step_and_shortest_piece_s(FaultKind::Outer, 1.0, default_integrator(), around_peak);
+    let (longest, piece) = longest_step_and_shortest_piece_s(
+        FaultKind::Outer,
+        1e-3,
+        default_integrator(),
+        around_peak,
+    );
     assert!((piece - 95.53e-6).abs() < 1e-8, "{piece}");
     assert!(
         longest <= DEFAULT_DOPRI_MAX_STEP_S + STEP_ROUNDING_S,
         "{longest}"
     );
     let (_, piece) =
-        longest_step_and_shortest_piece_s(FaultKind::None, 1.0, default_integrator(), around_peak);
+        longest_step_and_shortest_piece_s(FaultKind::None, 1e-3, default_integrator(), around_peak);
     assert_eq!(piece, f64::INFINITY);
 }
