@@ -69,6 +69,8 @@ fn json_has_the_documented_shape() {
     assert_eq!(v["input"]["samples"], 4 * 25_600);
     assert!(v["input"]["path"].as_str().unwrap().ends_with("outer.wav"));
     assert_eq!(v["speed"]["source"], "constant");
+    assert!(v["speed"]["confident_fraction"].is_null());
+    assert_eq!(v["speed"]["warnings"], serde_json::json!([]));
     assert_eq!(v["speed"]["min_rpm"], 1500.0);
     assert_eq!(v["speed"]["max_rpm"], 1500.0);
     assert!((v["speed"]["revolutions"].as_f64().unwrap() - 100.0).abs() < 0.1);

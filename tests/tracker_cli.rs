@@ -134,10 +134,80 @@ fn analyze_estimates_speed_with_the_tracker_flags() {
     let doc: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(doc["speed"]["source"], "estimated");
+    let confident = doc["speed"]["confident_fraction"].as_f64().unwrap();
+    assert!(confident > 0.0 && confident <= 1.0, "{confident}");
+    assert!(doc["speed"]["warnings"].is_array());
     assert_eq!(doc["diagnosis"]["kind"], "outer");
     let max_rpm = doc["speed"]["max_rpm"].as_f64().unwrap();
     assert!(
         (max_rpm - 1800.0).abs() < 0.02 * 1800.0,
         "max speed {max_rpm}"
     );
+}
+
+/// A dead channel (every sample 0) gets no speed curve and no verdict: one
+/// line naming the cause and exit status 2, from `speed`, from `analyze`
+/// without a speed, and from `analyze` given one.
+#[test]
+fn a_constant_record_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = dir.path().join("dead.wav");
+    write_wav(&wav, &vec![0.0; 3 * FS_HZ as usize]);
+    let wav = wav.to_str().unwrap();
+    let runs: [&[&str]; 3] = [
+        &["speed", wav, "--bearing", "crh-axlebox", "--out", "s.csv"],
+        &["analyze", wav, "--bearing", "crh-axlebox"],
+        &[
+            "analyze",
+            wav,
+            "--bearing",
+            "crh-axlebox",
+            "--speed-rpm",
+            "1500",
+        ],
+    ];
+    for args in runs {
+        let out = Command::cargo_bin("axlebox")
+            .unwrap()
+            .current_dir(dir.path())
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains("every sample is 0"), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+    assert!(!dir.path().join("s.csv").exists());
+}
+
+/// `analyze` refuses to build a verdict on an estimate with no confident
+/// row. The record is a 3 Hz square wave for 3 s: odd harmonics only, no
+/// comb of a bearing family or of the shaft (measured: none of its 601
+/// rows confident), so the tracker's curve follows nothing.
+#[test]
+fn analyze_refuses_an_estimate_with_no_confident_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = dir.path().join("square.wav");
+    let x: Vec<f64> = (0..3 * FS_HZ as usize)
+        .map(|i| {
+            (std::f64::consts::TAU * 3.0 * i as f64 / FS_HZ)
+                .sin()
+                .signum()
+        })
+        .collect();
+    write_wav(&wav, &x);
+    let json = dir.path().join("a.json");
+    let out = Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["analyze", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--json", json.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("rows is confident"), "{err}");
+    assert!(err.contains("--speed-rpm"), "{err}");
+    assert!(!json.exists());
 }

@@ -33,25 +33,49 @@ fn parse_band(text: &str) -> Result<BandSelection, AnalysisError> {
     })
 }
 
-/// The speed profile and the name of its source; without a speed option,
-/// the tacholess estimate from the vibration itself.
+/// The shaft speed an analysis runs under, and how it was obtained.
+struct Speed {
+    profile: SpeedProfile,
+    /// `constant`, `polynomial`, `csv` or `estimated`.
+    source: &'static str,
+    /// For an estimate: the fraction of its rows that are confident.
+    confident_fraction: Option<f64>,
+    /// For an estimate: the tracker's warnings about it.
+    warnings: Vec<String>,
+}
+
+impl Speed {
+    fn given(profile: SpeedProfile, source: &'static str) -> Self {
+        Self {
+            profile,
+            source,
+            confident_fraction: None,
+            warnings: Vec::new(),
+        }
+    }
+}
+
+/// The speed profile and its source; without a speed option, the
+/// tacholess estimate from the vibration itself, which must have at least
+/// one confident row (an order spectrum under a curve that follows noise
+/// would be a verdict about nothing).
 fn speed(
     args: &AnalyzeArgs,
     rec: &Recording,
     orders: &CharacteristicOrders,
-) -> Result<(SpeedProfile, &'static str), axlebox::Error> {
+) -> Result<Speed, axlebox::Error> {
     let duration_s = rec.samples.len() as f64 / rec.fs_hz;
     if let Some(rpm) = args.speed_rpm {
         let p = SpeedSpec::Constant { speed_rpm: rpm }.build(duration_s)?;
-        return Ok((p, "constant"));
+        return Ok(Speed::given(p, "constant"));
     }
     if let Some(poly) = &args.speed_poly {
         let p = SpeedSpec::parse(&format!("poly:{poly}"))?.build(duration_s)?;
-        return Ok((p, "polynomial"));
+        return Ok(Speed::given(p, "polynomial"));
     }
     if let Some(csv) = &args.speed_csv {
         let p = SpeedSpec::Table { path: csv.clone() }.build(duration_s)?;
-        return Ok((p, "csv"));
+        return Ok(Speed::given(p, "csv"));
     }
     let estimate = track(
         &rec.samples,
@@ -59,10 +83,20 @@ fn speed(
         orders,
         &super::speed::tracker_options(&args.tracker),
     )?;
-    Ok((estimate.to_profile(), "estimated"))
+    let estimate = estimate.require_confident()?;
+    Ok(Speed {
+        profile: estimate.to_profile(),
+        source: "estimated",
+        confident_fraction: Some(estimate.confident_fraction()),
+        warnings: estimate.warnings.clone(),
+    })
 }
 
-fn summary(a: &Analysis, source: &str) -> String {
+fn summary(a: &Analysis, speed: &Speed) -> String {
+    let source = match speed.confident_fraction {
+        Some(f) => format!("{}, {:.0} % of rows confident", speed.source, 100.0 * f),
+        None => speed.source.to_string(),
+    };
     let mut s = format!(
         "speed ({source}) {:.1}–{:.1} rpm, {:.1} revolutions analysed; band {:.0}–{:.0} Hz; {}\n",
         a.speed_range_rpm.0,
@@ -106,7 +140,10 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
         },
     )?;
     let orders = bearing.geometry.orders();
-    let (profile, source) = speed(args, &rec, &orders)?;
+    let speed = speed(args, &rec, &orders)?;
+    for w in &speed.warnings {
+        eprintln!("axlebox analyze: warning: speed estimate: {w}");
+    }
     let mut opts = AnalysisOptions {
         method: match args.method {
             MethodArg::Cot => OrderMethod::ComputedOrderTracking,
@@ -118,8 +155,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
         opts.band = parse_band(band)?;
     }
     opts.diagnosis.min_band_rms = args.min_band_rms;
-    let a = analyze(&rec.samples, rec.fs_hz, &profile, &orders, &opts)?;
-    println!("{}", summary(&a, source));
+    let a = analyze(&rec.samples, rec.fs_hz, &speed.profile, &orders, &opts)?;
+    println!("{}", summary(&a, &speed));
     if let Some(path) = &args.json {
         let doc = json!({
             "input": {
@@ -131,7 +168,9 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
             },
             "bearing": bearing.name,
             "speed": {
-                "source": source,
+                "source": speed.source,
+                "confident_fraction": speed.confident_fraction,
+                "warnings": speed.warnings,
                 "min_rpm": a.speed_range_rpm.0,
                 "max_rpm": a.speed_range_rpm.1,
                 "revolutions": a.revolutions,

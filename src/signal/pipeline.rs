@@ -106,6 +106,15 @@ fn check_input(
             rule: format!("sample {i} is not a finite number"),
         });
     }
+    if samples.iter().all(|&v| v == samples[0]) {
+        return Err(AnalysisError::Signal {
+            rule: format!(
+                "every sample is {}; a constant record holds no vibration to analyse \
+                 (is the channel connected?)",
+                samples[0]
+            ),
+        });
+    }
     for (name, o) in [
         ("bpfo", orders.bpfo),
         ("bpfi", orders.bpfi),

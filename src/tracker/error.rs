@@ -12,6 +12,13 @@ pub enum TrackerError {
         "speed tracker: the record lasts {duration_s:.3} s; at least {needed_s:.3} s are needed"
     )]
     TooShort { duration_s: f64, needed_s: f64 },
+    /// Every sample has the same value (a disconnected or saturated
+    /// channel): there is no vibration to track.
+    #[error("speed tracker: every sample is {value}; a constant record holds no vibration to track (is the channel connected?)")]
+    Constant { value: f64 },
+    /// No row of an estimate is confident, so the curve is not a speed.
+    #[error("speed tracker: none of the estimate's {rows} rows is confident: no speed ridge stands above the noise (pure noise, no rotating machine, or a speed outside --min-rpm..--max-rpm); give the speed instead (--speed-rpm, --speed-poly or --speed-csv)")]
+    NotConfident { rows: usize },
     /// Too few confident points for the requested polynomial fit.
     #[error(
         "speed fit: degree {degree} needs more than {degree} confident points, found {points}"

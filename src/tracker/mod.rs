@@ -205,6 +205,21 @@ impl SpeedTrack {
             / n
     }
 
+    /// The track itself when at least one row is confident, or
+    /// [`TrackerError::NotConfident`]: a curve with no confident row follows
+    /// noise, and nothing downstream (an order spectrum, a verdict) may be
+    /// built on it. A partly confident track passes; its
+    /// [`Self::warnings`] say how much of it is flagged.
+    pub fn require_confident(&self) -> Result<&Self, TrackerError> {
+        if self.flags.contains(&RowFlag::Confident) {
+            Ok(self)
+        } else {
+            Err(TrackerError::NotConfident {
+                rows: self.flags.len(),
+            })
+        }
+    }
+
     /// Contiguous stretches of non-confident rows: (start s, end s, flag).
     pub fn flagged_intervals(&self) -> Vec<(f64, f64, RowFlag)> {
         let mut out: Vec<(f64, f64, RowFlag)> = Vec::new();
@@ -219,5 +234,51 @@ impl SpeedTrack {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A track of `flags`, every other field a placeholder.
+    fn track_with(flags: Vec<RowFlag>) -> SpeedTrack {
+        let n = flags.len();
+        SpeedTrack {
+            time_s: (0..n).map(|i| i as f64 * 0.005).collect(),
+            speed_rpm: vec![1500.0; n],
+            confidence: vec![0.0; n],
+            flags,
+            fit: None,
+            warnings: Vec::new(),
+            diagnostics: TrackDiagnostics {
+                envelope_band: Band {
+                    lo_hz: 1000.0,
+                    hi_hz: 2000.0,
+                    kurtosis: 0.0,
+                },
+                dominant_family: Family::Outer,
+                refinement_orders: Vec::new(),
+                fault_order_ratio: 1.0,
+                scale_rival: None,
+                shaft_evidence: 0.0,
+                ridge_z: Vec::new(),
+            },
+        }
+    }
+
+    #[test]
+    fn a_track_without_a_confident_row_is_refused_and_one_with_any_passes() {
+        let none = track_with(vec![
+            RowFlag::LowConfidence,
+            RowFlag::BelowRange,
+            RowFlag::AboveRange,
+        ]);
+        assert!(matches!(
+            none.require_confident(),
+            Err(TrackerError::NotConfident { rows: 3 })
+        ));
+        let one = track_with(vec![RowFlag::LowConfidence, RowFlag::Confident]);
+        assert!(one.require_confident().is_ok());
     }
 }

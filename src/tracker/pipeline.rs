@@ -352,6 +352,12 @@ fn validate(samples: &[f64], fs_hz: f64, opts: &TrackerOptions) -> Result<(), Tr
             needed_s,
         });
     }
+    if let Some(&value) = samples
+        .first()
+        .filter(|&&v| samples.iter().all(|&x| x == v))
+    {
+        return Err(TrackerError::Constant { value });
+    }
     Ok(())
 }
 
