@@ -247,3 +247,57 @@ fn simulate_takes_the_cases_integrator_by_default_and_refuses_the_other_ones_fla
         assert!(!bad.exists());
     }
 }
+
+/// Requests the simulator could not finish, or could not record, are
+/// refused before the run with one line naming the field: a fault so
+/// narrow that Dormand–Prince's steps (kept under the shortest passage)
+/// would number millions per second of record (RK4, which does not locate
+/// fault edges, runs it), a speed whose fault lines lie beyond the Nyquist
+/// frequency, and a record longer than a WAV holds.
+#[test]
+fn simulate_refuses_runs_it_could_not_finish_or_record() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.wav");
+    let refused: [(&[&str], &str); 3] = [
+        // 2 µm at 2000 rpm: a 0.19 µs passage, 5.8e6 steps per second.
+        (
+            &[
+                "--speed",
+                "const:2000",
+                "--fault-size-mm",
+                "0.002",
+                "--duration-s",
+                "0.001",
+            ],
+            "fault_size_mm",
+        ),
+        // BPFI 9.92 × 1e7 rpm / 60 = 1.65 MHz against 256 kHz.
+        (
+            &["--speed", "const:1e7", "--duration-s", "0.001"],
+            "Nyquist",
+        ),
+        // 300 s × 512 kHz = 1.536e8 frames against 1.342e8.
+        (&["--speed", "const:1500", "--duration-s", "300"], "4 GiB"),
+    ];
+    for (args, named) in refused {
+        let assert = axlebox()
+            .args(["simulate", "--quiet"])
+            .args(args)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(named), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?}");
+    }
+    axlebox()
+        .args(["simulate", "--quiet", "--duration-s", "0.001"])
+        .args(["--speed", "const:2000", "--fault-size-mm", "0.002"])
+        .args(["--integrator", "rk4", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    assert!(out.exists());
+}

@@ -51,6 +51,14 @@ pub struct WavSink {
 }
 
 impl WavSink {
+    /// Largest frame count of `channels` float32 channels whose data still
+    /// fits the 32-bit RIFF lengths (4 GiB): what a caller can check before
+    /// computing a record too long for one file.
+    pub fn max_frames(channels: usize) -> u64 {
+        let max_data_bytes = u64::from(u32::MAX - (HEADER_BYTES - 8));
+        max_data_bytes / (channels.max(1) as u64 * u64::from(SAMPLE_BYTES))
+    }
+
     /// Start a WAV file with `channels` interleaved channels at `fs_hz`.
     pub fn create(path: &Path, fs_hz: u32, channels: usize) -> Result<Self, WriteError> {
         let parameter = |rule: String| WriteError::Parameter {
@@ -91,12 +99,11 @@ impl WavSink {
         header.extend_from_slice(&0u32.to_le_bytes()); // data bytes, patched
         debug_assert_eq!(header.len(), HEADER_BYTES as usize);
         file.write_all(&header).map_err(|e| file.io_error(e))?;
-        let max_data_bytes = u64::from(u32::MAX - (HEADER_BYTES - 8));
         Ok(Self {
             file,
             channels,
             frames: 0,
-            max_frames: max_data_bytes / u64::from(block_align),
+            max_frames: Self::max_frames(channels),
             block: vec![0; BLOCK_BYTES + usize::from(block_align)],
             filled: 0,
         })

@@ -110,12 +110,17 @@ impl BearingModel {
     /// in [`t0_s`, `t1_s`], read every 1/[`MAX_SPEED_SCAN_HZ`] and at both
     /// ends.
     pub(crate) fn shortest_fault_passage_between_s(&self, t0_s: f64, t1_s: f64) -> Option<f64> {
+        self.shortest_fault_passage_s(self.top_speed_rad_s(t0_s, t1_s))
+    }
+
+    /// The profile's fastest |speed| in [`t0_s`, `t1_s`], rad/s, read every
+    /// 1/[`MAX_SPEED_SCAN_HZ`] and at both ends.
+    pub(crate) fn top_speed_rad_s(&self, t0_s: f64, t1_s: f64) -> f64 {
         let scans = ((t1_s - t0_s) * MAX_SPEED_SCAN_HZ).ceil().max(0.0) as usize;
-        let max_speed_rad_s = (0..=scans)
+        (0..=scans)
             .map(|i| (t0_s + i as f64 / MAX_SPEED_SCAN_HZ).min(t1_s))
             .map(|t_s| self.speed().state(t_s).speed_rad_s.abs())
-            .fold(0.0, f64::max);
-        self.shortest_fault_passage_s(max_speed_rad_s)
+            .fold(0.0, f64::max)
     }
 }
 

@@ -42,9 +42,27 @@ enum Sink {
 }
 
 impl Sink {
-    fn create(path: &Path, format: RecordFormat, fs_hz: f64) -> Result<Self, SimulationError> {
+    /// A sink for `frames` frames at `fs_hz`, refused before the run when a
+    /// WAV could not hold them all.
+    fn create(
+        path: &Path,
+        format: RecordFormat,
+        fs_hz: f64,
+        frames: usize,
+    ) -> Result<Self, SimulationError> {
         Ok(match format {
             RecordFormat::Wav => {
+                let max_frames = WavSink::max_frames(CHANNEL_COUNT);
+                if frames as u64 > max_frames {
+                    return Err(SimulationError::Invalid {
+                        field: "duration_s",
+                        rule: format!(
+                            "gives {frames} frames at fs_hz; a WAV of {CHANNEL_COUNT} float32 \
+                             channels holds at most {max_frames} (the 4 GiB RIFF limit): \
+                             shorten the run or lower fs_hz"
+                        ),
+                    });
+                }
                 let rate = fs_hz.round();
                 if (rate - fs_hz).abs() > 0.0 || rate > u32::MAX as f64 {
                     return Err(SimulationError::Invalid {
@@ -102,7 +120,7 @@ pub fn write_record(
     let fs_hz = sim.spec().fs_hz;
     let time = |i: usize| i as f64 / fs_hz;
     let Some(noise) = sim.spec().noise else {
-        let mut sink = Sink::create(path, format, fs_hz)?;
+        let mut sink = Sink::create(path, format, fs_hz, sim.n_samples())?;
         let stats = sim.run(progress, |i, frame| sink.write(time(i), frame))?;
         sink.finish()?;
         return Ok(RecordSummary {
@@ -113,7 +131,7 @@ pub fn write_record(
 
     // Pass 1: clean frames to a scratch WAV, powers summed.
     let scratch = scratch_path(path);
-    let mut clean = Sink::create(&scratch, RecordFormat::Wav, fs_hz.round())?;
+    let mut clean = Sink::create(&scratch, RecordFormat::Wav, fs_hz.round(), sim.n_samples())?;
     let mut tally = PowerTally::default();
     let stats = sim.run(progress, |i, frame| {
         tally.add(frame);
@@ -132,7 +150,7 @@ pub fn write_record(
             path: scratch.clone(),
             source: std::io::Error::other(e.to_string()),
         })?;
-        let mut sink = Sink::create(path, format, fs_hz)?;
+        let mut sink = Sink::create(path, format, fs_hz, sim.n_samples())?;
         let mut samples = reader.samples::<f32>();
         let mut frame = [0.0; CHANNEL_COUNT];
         let mut streams = plan.streams();

@@ -6,12 +6,22 @@ use super::channels::{frame, CHANNEL_COUNT};
 use super::{SimulationError, SimulationSpec};
 use crate::bearing::{resolve_bearing, CharacteristicOrders};
 use crate::model::{BearingModel, FaultSpec, ModelParams, SampledBearings, STATE_LEN};
-use crate::solver::{integrate_sampled, Method, Stats};
+use crate::solver::{integrate_sampled, steps_forced_by_pieces, Method, Stats};
 use crate::speed::SpeedProfile;
 
 /// Progress is redrawn every this many samples: often enough to look live,
 /// rare enough to cost nothing beside the integration.
 const PROGRESS_STRIDE: usize = 1 << 14;
+
+/// Most Dormand–Prince steps per second of record the fault's passages may
+/// force (every step stays under the shortest passage, `solver/switch.rs`).
+/// The Eq. 25 outer case takes 62 k a second, so 5e6 is ~80× its cost
+/// (~10 s of computing per second of record at the ~2 µs a step measured
+/// on the 2-core host); it still admits faults down to ~2.3 µm at
+/// 2000 rpm, far below any seeded or natural defect. A request beyond it
+/// is almost surely a slip (a width in m typed as mm), and an error before
+/// the run beats a run that does not end.
+const MAX_FORCED_STEPS_PER_S: f64 = 5e6;
 
 /// A validated, ready-to-run simulation (model built, equilibrium solved).
 pub struct Simulation {
@@ -65,6 +75,8 @@ impl Simulation {
         let speed = spec.speed.build(spec.duration_s)?;
         let orders = bearing.geometry.orders();
         let model = BearingModel::new(params, fault, spec.variant, speed)?;
+        check_fault_lines_below_nyquist(spec, &model, &orders)?;
+        check_forced_steps(spec, &model)?;
         let y0 = model.equilibrium(0.0)?;
         let n_samples = (spec.duration_s * spec.fs_hz).round() as usize;
         if n_samples < 2 {
@@ -148,4 +160,57 @@ impl Simulation {
         progress.set_position(self.n_samples as u64);
         Ok(stats)
     }
+}
+
+/// Refuses a Dormand–Prince run whose fault passages would force more than
+/// [`MAX_FORCED_STEPS_PER_S`] steps per second of record (RK4 does not
+/// locate fault edges, so its step does not depend on them).
+fn check_forced_steps(spec: &SimulationSpec, model: &BearingModel) -> Result<(), SimulationError> {
+    if !matches!(spec.integrator, Method::DormandPrince { .. }) {
+        return Ok(());
+    }
+    let Some(passage_s) = model.shortest_fault_passage_between_s(0.0, spec.duration_s) else {
+        return Ok(());
+    };
+    let per_s = steps_forced_by_pieces(1.0, passage_s);
+    if per_s <= MAX_FORCED_STEPS_PER_S {
+        return Ok(());
+    }
+    Err(SimulationError::Invalid {
+        field: "fault_size_mm",
+        rule: format!(
+            "is {} mm: at the run's top speed a roller crosses the fault (or the gap between \
+             crossings) in {passage_s:.3e} s, and Dormand–Prince steps must stay under that: \
+             {per_s:.2e} steps per second of record, more than the \
+             {MAX_FORCED_STEPS_PER_S:.0e} allowed; widen the fault, lower the speed, or \
+             integrate with RK4, which does not locate fault edges",
+            spec.fault_size_mm
+        ),
+    })
+}
+
+/// Refuses a run whose roller-pass and fault lines (BPFO, BPFI, 2·BSF at
+/// the top speed) lie at or above the Nyquist frequency: the record would
+/// alias the very periodicity it is made to show. Only speeds far beyond
+/// any axle's (tens of thousands of rpm at 512 kHz) reach it.
+fn check_fault_lines_below_nyquist(
+    spec: &SimulationSpec,
+    model: &BearingModel,
+    orders: &CharacteristicOrders,
+) -> Result<(), SimulationError> {
+    let top_hz = model.top_speed_rad_s(0.0, spec.duration_s) / std::f64::consts::TAU;
+    let highest_order = orders.bpfo.max(orders.bpfi).max(2.0 * orders.bsf);
+    let line_hz = highest_order * top_hz;
+    if line_hz < 0.5 * spec.fs_hz {
+        return Ok(());
+    }
+    Err(SimulationError::Invalid {
+        field: "speed",
+        rule: format!(
+            "reaches {:.0} rpm, where order {highest_order:.4} (the highest of BPFO, BPFI and \
+             2·BSF) is at {line_hz:.3e} Hz, not below the Nyquist frequency {} Hz of fs_hz",
+            60.0 * top_hz,
+            0.5 * spec.fs_hz
+        ),
+    })
 }

@@ -44,4 +44,5 @@ pub use method::{
 pub use rk4::rk4_step;
 pub use sampled::{integrate_sampled, Sample};
 pub use stats::Stats;
+pub(crate) use switch::steps_forced_by_pieces;
 pub use system::OdeSystem;

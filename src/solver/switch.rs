@@ -37,6 +37,13 @@ pub(crate) struct Switch {
 /// time by up to 1 ppm) and of a bound read from a sampled speed.
 pub(crate) const PIECE_STEP_FRACTION: f64 = 0.9;
 
+/// Steps a span of `span_s` takes at least when no step may exceed
+/// [`PIECE_STEP_FRACTION`] of a piece `shortest_piece_s` long: what a
+/// caller can check before starting a run the bound would make endless.
+pub(crate) fn steps_forced_by_pieces(span_s: f64, shortest_piece_s: f64) -> f64 {
+    span_s / (PIECE_STEP_FRACTION * shortest_piece_s)
+}
+
 /// `max_step_s` lowered, for a system with switches, to
 /// [`PIECE_STEP_FRACTION`] of its shortest piece over [`t0_s`, `t1_s`].
 pub(crate) fn piece_step_cap<S: OdeSystem<N>, const N: usize>(
