@@ -147,6 +147,10 @@ pub(super) fn code_paths() -> Vec<InstructionSet> {
         }
         if std::arch::is_x86_feature_detected!("avx512f") {
             paths.push(InstructionSet::Avx512);
+        } else {
+            // Said, not silent: on such a CPU the AVX-512 copy is compiled
+            // but not compared.
+            println!("skipped: this CPU has no AVX-512F; its roller loop is not compared");
         }
     }
     paths
