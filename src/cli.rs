@@ -140,6 +140,10 @@ pub struct AnalyzeArgs {
     /// Tabulated shaft speed, CSV with `time_s,speed_rpm`.
     #[arg(long, group = "speed")]
     pub speed_csv: Option<PathBuf>,
+    /// Channel of the same recording holding the shaft speed in rpm (index
+    /// or name, e.g. the simulator's `shaft_speed_rpm`).
+    #[arg(long, group = "speed")]
+    pub speed_channel: Option<String>,
     /// Tracker options, used when no speed option is given (the speed is
     /// then estimated from the vibration).
     #[command(flatten)]

@@ -168,3 +168,55 @@ fn bad_input_fails_with_one_line() {
         assert!(err.starts_with("axlebox: "), "{err}");
     }
 }
+
+/// `--speed-channel` reads the shaft speed from another channel of the same
+/// file: here the simulator's own `shaft_speed_rpm` beside an outer-fault
+/// record (1 s at 1500 rpm, 51.2 kHz), whose BPFO it must find within
+/// 0.1 %; a channel whose stated unit is not rpm is refused.
+#[test]
+fn speed_channel_reads_the_speed_beside_the_vibration() {
+    /// The fault line under the true speed: the simulator's roller slip is
+    /// nil, so only the spectrum's resolution (1/25 revolutions) stands
+    /// between it and theory.
+    const TRUE_SPEED_ORDER_REL_TOL: f64 = 1e-3;
+    let dir = tempfile::tempdir().unwrap();
+    let wav = dir.path().join("sim.wav");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args([
+            "simulate",
+            "--quiet",
+            "--fault",
+            "outer",
+            "--speed",
+            "const:1500",
+        ])
+        .args(["--duration-s", "1", "--fs-hz", "51200", "--out"])
+        .arg(&wav)
+        .assert()
+        .success();
+    let json = dir.path().join("a.json");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["analyze", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--channel", "right_outer_y_m_s2"])
+        .args(["--speed-channel", "shaft_speed_rpm", "--json"])
+        .arg(&json)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("diagnosis: outer"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["speed"]["source"], "channel");
+    assert!((v["speed"]["min_rpm"].as_f64().unwrap() - 1500.0).abs() < 1e-3);
+    let outer = &v["faults"][0]["harmonics"][0];
+    let err = outer["rel_error"].as_f64().unwrap();
+    assert!(err.abs() < TRUE_SPEED_ORDER_REL_TOL, "BPFO off by {err}");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["analyze", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--speed-channel", "right_outer_x_m_s2"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("must be in rpm"));
+}

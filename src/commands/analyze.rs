@@ -8,7 +8,7 @@ use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions, Reco
 use axlebox::signal::{
     analyze, plot, Analysis, AnalysisError, AnalysisOptions, BandSelection, OrderMethod,
 };
-use axlebox::speed::{SpeedProfile, SpeedSpec};
+use axlebox::speed::{SpeedProfile, SpeedSpec, Tabulated};
 use axlebox::tracker::track;
 use serde_json::json;
 
@@ -77,6 +77,9 @@ fn speed(
         let p = SpeedSpec::Table { path: csv.clone() }.build(duration_s)?;
         return Ok(Speed::given(p, "csv"));
     }
+    if let Some(channel) = &args.speed_channel {
+        return Ok(Speed::given(speed_channel(args, channel)?, "channel"));
+    }
     let estimate = track(
         &rec.samples,
         rec.fs_hz,
@@ -90,6 +93,32 @@ fn speed(
         confident_fraction: Some(estimate.confident_fraction()),
         warnings: estimate.warnings.clone(),
     })
+}
+
+/// The speed recorded in `channel` of the input file, which must have the
+/// vibration's sample rate (it is the same file) and, where the file states
+/// a unit, be in rpm.
+fn speed_channel(args: &AnalyzeArgs, channel: &str) -> Result<SpeedProfile, axlebox::Error> {
+    let rec = read_recording(
+        &args.input,
+        &ReadOptions {
+            channel: Some(ChannelSelector::parse(channel)),
+            var: args.var.clone(),
+            fs_hz: args.fs_hz,
+        },
+    )?;
+    if let Some(unit) = rec
+        .unit
+        .as_deref()
+        .filter(|u| !u.eq_ignore_ascii_case("rpm"))
+    {
+        return Err(axlebox::Error::Usage(format!(
+            "{}: --speed-channel {channel} is in {unit}; a speed channel must be in rpm",
+            rec.path.display()
+        )));
+    }
+    let table = Tabulated::from_channel(&rec.samples, rec.fs_hz)?;
+    Ok(SpeedProfile::Tabulated(table))
 }
 
 fn summary(a: &Analysis, speed: &Speed) -> String {

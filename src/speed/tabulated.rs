@@ -11,6 +11,11 @@ use std::path::Path;
 
 use super::SpeedError;
 
+/// Rows per second of a table built from a speed channel
+/// ([`Tabulated::from_channel`]): a 2000 rpm shaft turns 12° in one, and a
+/// 10 s record still makes only 10 000 rows.
+pub const CHANNEL_ROW_RATE_HZ: f64 = 1000.0;
+
 /// A tabulated speed profile.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tabulated {
@@ -135,6 +140,28 @@ impl Tabulated {
         }
         if times.len() < 2 {
             return Err(table_err(1, "needs at least two data rows".into()));
+        }
+        Self::new(times, speeds)
+    }
+
+    /// A table from a recorded speed channel, rpm at `fs_hz` (a DAQ's speed
+    /// output, the simulator's `shaft_speed_rpm`): one row per block of
+    /// 1/[`CHANNEL_ROW_RATE_HZ`] s, the block's mean speed at its centre
+    /// time, which for a ramp is exact and for a noisy channel averages the
+    /// noise rather than aliasing it.
+    pub fn from_channel(speed_rpm: &[f64], fs_hz: f64) -> Result<Self, SpeedError> {
+        if !(fs_hz.is_finite() && fs_hz > 0.0) {
+            return Err(SpeedError::Invalid {
+                field: "fs_hz",
+                rule: format!("is {fs_hz}; must be positive"),
+            });
+        }
+        let block = ((fs_hz / CHANNEL_ROW_RATE_HZ).round() as usize).max(1);
+        let (mut times, mut speeds) = (Vec::new(), Vec::new());
+        for (k, chunk) in speed_rpm.chunks(block).enumerate() {
+            let first = k * block;
+            times.push((first as f64 + 0.5 * (chunk.len() - 1) as f64) / fs_hz);
+            speeds.push(chunk.iter().sum::<f64>() / chunk.len() as f64);
         }
         Self::new(times, speeds)
     }

@@ -139,6 +139,36 @@ fn table_interpolates_monotonically_and_exactly_on_lines() {
     check_angle(&p, &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
 }
 
+#[test]
+fn table_from_a_channel_follows_a_ramp_exactly_and_refuses_bad_channels() {
+    // 300 rpm/s from rest, 2 s at 8 kHz: blocks of 8 samples, each row the
+    // block's mean at its centre, which on a line is the line itself.
+    let fs_hz = 8000.0;
+    let ramp_rpm: Vec<f64> = (0..16_000).map(|i| 300.0 * i as f64 / fs_hz).collect();
+    let t = Tabulated::from_channel(&ramp_rpm, fs_hz).unwrap();
+    let (times, speeds) = t.knots();
+    assert_eq!(times.len(), 2000);
+    assert_relative_eq!(times[1] - times[0], 1e-3, max_relative = 1e-12);
+    for (&t_s, &w) in times.iter().zip(speeds) {
+        assert_relative_eq!(w, 300.0 * t_s, max_relative = 1e-12, epsilon = 1e-9);
+    }
+    // The angle is the ramp's, ½·a·t², but for the first half-block, where
+    // the first row's speed is held from t = 0 (3.5 samples at 0.13 rpm:
+    // 2.9e-5 rpm·s, 5e-7 rev).
+    let p = SpeedProfile::Tabulated(t);
+    let exact_rad = 0.5 * 300.0 * 1.5_f64.powi(2) * RAD_S_PER_RPM;
+    assert_relative_eq!(p.state(1.5).angle_rad, exact_rad, max_relative = 1e-6);
+    assert!(matches!(
+        Tabulated::from_channel(&[100.0, -1.0, 100.0], 1.0),
+        Err(SpeedError::Negative { .. })
+    ));
+    assert!(
+        Tabulated::from_channel(&[100.0; 4], fs_hz).is_err(),
+        "one row"
+    );
+    assert!(Tabulated::from_channel(&[100.0; 4], f64::NAN).is_err());
+}
+
 fn csv_file(text: &str) -> tempfile::NamedTempFile {
     let mut f = tempfile::Builder::new().suffix(".csv").tempfile().unwrap();
     f.write_all(text.as_bytes()).unwrap();
