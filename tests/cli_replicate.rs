@@ -110,6 +110,19 @@ fn bad_case_file_exits_2_naming_file_line_and_key() {
         .arg(cases.path())
         .assert()
         .code(2);
+    // Run outside the repository: the directory, not a "case file", is
+    // what cannot be read, and the line says how to point at one.
+    let assert = axlebox()
+        .args(["replicate", "all", "--cases-dir"])
+        .arg(cases.path().join("missing"))
+        .assert()
+        .code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("cannot read the case directory") && err.contains("--cases-dir"),
+        "{err}"
+    );
 }
 
 #[test]

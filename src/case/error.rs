@@ -10,6 +10,13 @@ pub enum CaseError {
         #[source]
         source: std::io::Error,
     },
+    /// The case directory could not be listed.
+    #[error("{path}: cannot read the case directory: {source} (run from the repository root, or pass --cases-dir)")]
+    ReadDir {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
     /// Not valid TOML of the case shape (message names line and key).
     #[error("{path}: {message}")]
     Parse { path: PathBuf, message: String },

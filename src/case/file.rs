@@ -208,7 +208,7 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
 
 /// The case files shipped in `cases/`, sorted by id.
 pub fn list_cases(dir: &Path) -> Result<Vec<PathBuf>, CaseError> {
-    let entries = std::fs::read_dir(dir).map_err(|source| CaseError::Read {
+    let entries = std::fs::read_dir(dir).map_err(|source| CaseError::ReadDir {
         path: dir.to_path_buf(),
         source,
     })?;
