@@ -108,6 +108,18 @@ fn bad_range_is_a_usage_error() {
         .assert()
         .code(2)
         .stderr(predicates::str::contains("max_rpm"));
+    // A fit beyond the highest degree is refused before the tracking, not
+    // reported as a warning after it; no CSV is written.
+    let csv = dir.path().join("fit.csv");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--fit-degree", "9", "--out"])
+        .arg(&csv)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("fit_degree"));
+    assert!(!csv.exists());
 }
 
 /// `analyze` with no speed option tracks the speed itself, with the same

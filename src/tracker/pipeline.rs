@@ -341,6 +341,14 @@ fn validate(samples: &[f64], fs_hz: f64, opts: &TrackerOptions) -> Result<(), Tr
     if !(opts.output_rate_hz.is_finite() && opts.output_rate_hz >= 1.0) {
         return bad("output_rate_hz", "must be at least 1 Hz");
     }
+    // Refused here, before the work, not as a warning after it: the fit
+    // is what the caller asked for.
+    if opts.fit_degree.is_some_and(|d| d > fit::MAX_DEGREE) {
+        return bad(
+            "fit_degree",
+            &format!("must be at most {}", fit::MAX_DEGREE),
+        );
+    }
     if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
         return Err(TrackerError::NonFinite { index });
     }
