@@ -91,6 +91,14 @@ fn atomic_file_unwritable_path_names_the_path() {
     assert!(!msg.contains('\n'));
     let err = AtomicFile::create(Path::new("/")).unwrap_err();
     assert!(matches!(err, WriteError::InvalidPath { .. }), "{err:?}");
+    // A directory as the target is refused at once (the final rename
+    // would fail only after the whole output was written), and nothing
+    // is left in its parent.
+    let sub = dir.path().join("sub");
+    std::fs::create_dir(&sub).unwrap();
+    let err = AtomicFile::create(&sub).unwrap_err();
+    assert!(err.to_string().contains("is a directory"), "{err}");
+    assert_eq!(dir_entries(dir.path()), vec!["sub".to_string()]);
 }
 
 #[test]

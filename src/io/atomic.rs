@@ -56,6 +56,14 @@ impl AtomicFile {
             })?
             .to_string_lossy()
             .into_owned();
+        // The rename at the end would fail on a directory; say so before
+        // the caller spends a run filling the temporary file.
+        if target.is_dir() {
+            return Err(WriteError::InvalidPath {
+                path: target.to_path_buf(),
+                reason: "it is a directory",
+            });
+        }
         let dir = match target.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
