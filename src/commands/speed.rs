@@ -79,12 +79,18 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
         println!("fitted speed (rpm, t in s): {}", fit.formula());
     }
     if let Some(c) = &comparison {
-        println!(
-            "against {}: relative RMS error {:.3} % over {} confident rows",
-            c.reference,
-            100.0 * c.rel_rms_error,
-            c.rows_compared
-        );
+        match c.rel_rms_error {
+            Some(rel) => println!(
+                "against {}: relative RMS error {:.3} % over {} confident rows",
+                c.reference,
+                100.0 * rel,
+                c.rows_compared
+            ),
+            None => println!(
+                "against {}: no confident row to compare (no error can be stated)",
+                c.reference
+            ),
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -129,8 +135,10 @@ fn reference_curve(
 #[derive(Debug, serde::Serialize)]
 struct Comparison {
     reference: String,
-    rel_rms_error: f64,
-    rms_error_rpm: f64,
+    /// `None` (JSON null) when no row is confident: there is nothing to
+    /// state an error of, and a zero would read as a perfect estimate.
+    rel_rms_error: Option<f64>,
+    rms_error_rpm: Option<f64>,
     rows_compared: usize,
     reference_points: usize,
 }
@@ -146,11 +154,11 @@ fn compare(est: &SpeedTrack, reference: &SpeedProfile, kind: &str, points: usize
         abs += (w - truth).powi(2);
         n += 1;
     }
-    let denom = n.max(1) as f64;
+    let rms = |sum: f64| (n > 0).then(|| (sum / n as f64).sqrt());
     Comparison {
         reference: kind.to_string(),
-        rel_rms_error: (rel / denom).sqrt(),
-        rms_error_rpm: (abs / denom).sqrt(),
+        rel_rms_error: rms(rel),
+        rms_error_rpm: rms(abs),
         rows_compared: n,
         reference_points: points,
     }
