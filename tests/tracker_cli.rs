@@ -194,14 +194,11 @@ fn a_constant_record_is_refused() {
     assert!(!dir.path().join("s.csv").exists());
 }
 
-/// `analyze` refuses to build a verdict on an estimate with no confident
-/// row. The record is a 3 Hz square wave for 3 s: odd harmonics only, no
-/// comb of a bearing family or of the shaft (measured: none of its 601
-/// rows confident), so the tracker's curve follows nothing.
-#[test]
-fn analyze_refuses_an_estimate_with_no_confident_row() {
-    let dir = tempfile::tempdir().unwrap();
-    let wav = dir.path().join("square.wav");
+/// A 3 Hz square wave for 3 s as `square.wav` in `dir`: odd harmonics
+/// only, no comb of a bearing family or of the shaft (measured: none of its
+/// 601 rows confident), so the tracker's curve follows nothing.
+fn square_wave_record(dir: &Path) -> std::path::PathBuf {
+    let wav = dir.join("square.wav");
     let x: Vec<f64> = (0..3 * FS_HZ as usize)
         .map(|i| {
             (std::f64::consts::TAU * 3.0 * i as f64 / FS_HZ)
@@ -210,6 +207,15 @@ fn analyze_refuses_an_estimate_with_no_confident_row() {
         })
         .collect();
     write_wav(&wav, &x);
+    wav
+}
+
+/// `analyze` refuses to build a verdict on an estimate with no confident
+/// row.
+#[test]
+fn analyze_refuses_an_estimate_with_no_confident_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = square_wave_record(dir.path());
     let json = dir.path().join("a.json");
     let out = Command::cargo_bin("axlebox")
         .unwrap()
@@ -222,4 +228,29 @@ fn analyze_refuses_an_estimate_with_no_confident_row() {
     assert!(err.contains("rows is confident"), "{err}");
     assert!(err.contains("--speed-rpm"), "{err}");
     assert!(!json.exists());
+}
+
+/// Against a reference, an estimate with no confident row has no error to
+/// state: null in the JSON and said in words, never a perfect 0 %.
+#[test]
+fn speed_states_no_error_without_a_confident_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = square_wave_record(dir.path());
+    let truth = dir.path().join("truth.csv");
+    std::fs::write(&truth, "time_s,speed_rpm\n0,1000\n3,1000\n").unwrap();
+    let json = dir.path().join("s.json");
+    Command::cargo_bin("axlebox")
+        .unwrap()
+        .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
+        .args(["--truth-csv", truth.to_str().unwrap(), "--json"])
+        .arg(&json)
+        .arg("--out")
+        .arg(dir.path().join("s.csv"))
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("no confident row to compare"));
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(doc["comparison"]["rel_rms_error"].is_null());
+    assert_eq!(doc["comparison"]["rows_compared"], 0);
 }
