@@ -36,7 +36,7 @@ fn parse_band(text: &str) -> Result<BandSelection, AnalysisError> {
 /// The shaft speed an analysis runs under, and how it was obtained.
 struct Speed {
     profile: SpeedProfile,
-    /// `constant`, `polynomial`, `csv` or `estimated`.
+    /// `constant`, `polynomial`, `csv`, `channel` or `estimated`.
     source: &'static str,
     /// For an estimate: the fraction of its rows that are confident.
     confident_fraction: Option<f64>,
