@@ -303,8 +303,8 @@ pub struct SimulateArgs {
 pub struct ReplicateArgs {
     /// A case id (file stem in cases/), a case file, or `all`.
     pub case: String,
-    /// Worker threads [default: all cores].
-    #[arg(long)]
+    /// Worker threads, at least 1 [default: all cores].
+    #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
     pub jobs: Option<usize>,
     /// Output directory for result.json, reports and summary.json.
     #[arg(long, default_value = "reports")]

@@ -123,6 +123,40 @@ fn bad_case_file_exits_2_naming_file_line_and_key() {
         err.contains("cannot read the case directory") && err.contains("--cases-dir"),
         "{err}"
     );
+    // An output place that cannot be a directory (a file is there) fails
+    // before any run. The case's own run would fail too (a 1 µm fault is
+    // refused when its simulation is built), so the error shows which
+    // came first.
+    let narrow = SHORT_CASE.replace("fault_size_mm = 1.0", "fault_size_mm = 0.001");
+    write_case(cases.path(), "short-outer", &narrow);
+    let blocked = cases.path().join("blocked");
+    std::fs::write(&blocked, b"").unwrap();
+    let assert = axlebox()
+        .args(["replicate", "short-outer", "--quiet", "--cases-dir"])
+        .arg(cases.path())
+        .arg("--out")
+        .arg(&blocked)
+        .assert()
+        .code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(
+        err.contains("blocked") && !err.contains("fault_size_mm"),
+        "{err}"
+    );
+    let assert = axlebox()
+        .args(["replicate", "short-outer", "--quiet", "--cases-dir"])
+        .arg(cases.path())
+        .arg("--out")
+        .arg(cases.path().join("out"))
+        .assert()
+        .code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(err.contains("fault_size_mm"), "{err}");
+    axlebox()
+        .args(["replicate", "short-outer", "--jobs", "0", "--cases-dir"])
+        .arg(cases.path())
+        .assert()
+        .code(2);
 }
 
 #[test]

@@ -120,6 +120,15 @@ pub fn replicate(
     opts: &RunOptions,
     out_dir: &Path,
 ) -> Result<(Summary, Vec<CaseOutcome>), ReplicationError> {
+    // Each case's directory is made before the runs, so an output place
+    // that cannot be written fails at once, not after every simulation.
+    for case in cases {
+        let dir = out_dir.join(&case.id);
+        std::fs::create_dir_all(&dir).map_err(|source| crate::io::WriteError::Create {
+            path: dir.clone(),
+            source,
+        })?;
+    }
     let grouped = run_all(cases, opts)?;
     let results = Results {
         cases: cases
@@ -146,12 +155,7 @@ pub fn replicate(
         });
     }
     for o in &outcomes {
-        let dir = out_dir.join(&o.id);
-        std::fs::create_dir_all(&dir).map_err(|source| crate::io::WriteError::Create {
-            path: dir.clone(),
-            source,
-        })?;
-        write_json(&dir.join("result.json"), o)?;
+        write_json(&out_dir.join(&o.id).join("result.json"), o)?;
     }
     let summary = Summary {
         passed: outcomes.iter().all(|o| o.passed),
