@@ -75,8 +75,10 @@ impl Simulation {
         let speed = spec.speed.build(spec.duration_s)?;
         let orders = bearing.geometry.orders();
         let model = BearingModel::new(params, fault, spec.variant, speed)?;
-        check_fault_lines_below_nyquist(spec, &model, &orders)?;
-        check_forced_steps(spec, &model)?;
+        // One scan of the profile for both checks.
+        let top_speed_rad_s = model.top_speed_rad_s(0.0, spec.duration_s);
+        check_fault_lines_below_nyquist(spec, top_speed_rad_s, &orders)?;
+        check_forced_steps(spec, &model, top_speed_rad_s)?;
         let y0 = model.equilibrium(0.0)?;
         let n_samples = (spec.duration_s * spec.fs_hz).round() as usize;
         if n_samples < 2 {
@@ -165,14 +167,19 @@ impl Simulation {
 /// Refuses a Dormand–Prince run whose fault passages would force more than
 /// [`MAX_FORCED_STEPS_PER_S`] steps per second of record (RK4 does not
 /// locate fault edges, so its step does not depend on them).
-fn check_forced_steps(spec: &SimulationSpec, model: &BearingModel) -> Result<(), SimulationError> {
+/// `top_speed_rad_s` is the profile's fastest speed over the run.
+fn check_forced_steps(
+    spec: &SimulationSpec,
+    model: &BearingModel,
+    top_speed_rad_s: f64,
+) -> Result<(), SimulationError> {
     if !matches!(spec.integrator, Method::DormandPrince { .. }) {
         return Ok(());
     }
-    let Some(passage_s) = model.shortest_fault_passage_between_s(0.0, spec.duration_s) else {
+    let Some(passage_s) = model.shortest_fault_passage_s(top_speed_rad_s) else {
         return Ok(());
     };
-    let per_s = steps_forced_by_pieces(1.0, passage_s);
+    let per_s = steps_forced_by_pieces(spec.duration_s, passage_s) / spec.duration_s;
     if per_s <= MAX_FORCED_STEPS_PER_S {
         return Ok(());
     }
@@ -195,10 +202,10 @@ fn check_forced_steps(spec: &SimulationSpec, model: &BearingModel) -> Result<(),
 /// any axle's (tens of thousands of rpm at 512 kHz) reach it.
 fn check_fault_lines_below_nyquist(
     spec: &SimulationSpec,
-    model: &BearingModel,
+    top_speed_rad_s: f64,
     orders: &CharacteristicOrders,
 ) -> Result<(), SimulationError> {
-    let top_hz = model.top_speed_rad_s(0.0, spec.duration_s) / std::f64::consts::TAU;
+    let top_hz = top_speed_rad_s / std::f64::consts::TAU;
     let highest_order = orders.bpfo.max(orders.bpfi).max(2.0 * orders.bsf);
     let line_hz = highest_order * top_hz;
     if line_hz < 0.5 * spec.fs_hz {

@@ -14,6 +14,18 @@ use super::{RowFlag, SpeedTrack, TrackerError};
 /// more digits than a speed curve has.
 pub const MAX_DEGREE: usize = 8;
 
+/// The rule on a fit's degree: at most [`MAX_DEGREE`]. Checked by the
+/// fit, and by the tracker before it starts when a fit is asked for.
+pub(crate) fn check_degree(degree: usize) -> Result<(), TrackerError> {
+    if degree > MAX_DEGREE {
+        return Err(TrackerError::InvalidOption {
+            field: "fit_degree",
+            rule: format!("must be at most {MAX_DEGREE}"),
+        });
+    }
+    Ok(())
+}
+
 /// A fitted polynomial speed curve.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PolyFit {
@@ -28,12 +40,7 @@ pub struct PolyFit {
 impl PolyFit {
     /// Fits `speed_rpm(time_s)` by least squares.
     pub fn fit(time_s: &[f64], speed_rpm: &[f64], degree: usize) -> Result<Self, TrackerError> {
-        if degree > MAX_DEGREE {
-            return Err(TrackerError::InvalidOption {
-                field: "fit_degree",
-                rule: format!("must be at most {MAX_DEGREE}"),
-            });
-        }
+        check_degree(degree)?;
         let n = time_s.len().min(speed_rpm.len());
         if n <= degree {
             return Err(TrackerError::FitUnderdetermined { degree, points: n });

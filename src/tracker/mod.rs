@@ -245,6 +245,7 @@ mod tests {
     fn track_with(flags: Vec<RowFlag>) -> SpeedTrack {
         let n = flags.len();
         SpeedTrack {
+            // Rows 5 ms apart, the tracker's default 200 rows/s.
             time_s: (0..n).map(|i| i as f64 * 0.005).collect(),
             speed_rpm: vec![1500.0; n],
             confidence: vec![0.0; n],

@@ -343,11 +343,8 @@ fn validate(samples: &[f64], fs_hz: f64, opts: &TrackerOptions) -> Result<(), Tr
     }
     // Refused here, before the work, not as a warning after it: the fit
     // is what the caller asked for.
-    if opts.fit_degree.is_some_and(|d| d > fit::MAX_DEGREE) {
-        return bad(
-            "fit_degree",
-            &format!("must be at most {}", fit::MAX_DEGREE),
-        );
+    if let Some(degree) = opts.fit_degree {
+        fit::check_degree(degree)?;
     }
     if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
         return Err(TrackerError::NonFinite { index });
