@@ -1,8 +1,9 @@
 //! Roller–race contact: the Hertz power law P = K_t·δ^(10/9) (Eq. 7) and the
 //! per-bearing force sums (Eqs. 6, 8, 16).
 
-use super::roller_loop::{InstructionSet, RaceFault, RollerLoad, RollerSet, SideLoad, NO_RACE};
+use super::roller_loop::{RaceFault, RollerLoad, RollerSet, SideLoad, NO_RACE};
 use super::FaultGeometry;
+use crate::solver::CodePath;
 
 /// The contact exponent n of Eq. 7 (line contact of a roller).
 pub const HERTZ_EXPONENT: f64 = 10.0 / 9.0;
@@ -145,48 +146,77 @@ impl DepthRule {
             DepthRule::FirstRoller { depth_m } => (NO_RACE, depth_m),
         }
     }
+
+    /// The roller loop's input for a bearing under this rule whose inner
+    /// ring is displaced by `approach_m` (dx, dy) from its outer ring, m.
+    #[inline(always)]
+    pub(crate) fn side_load(&self, approach_m: (f64, f64)) -> SideLoad {
+        let (race, first_roller_depth_m) = self.drops();
+        SideLoad {
+            approach_m,
+            race,
+            first_roller_depth_m,
+        }
+    }
 }
 
-/// Contact law constants of a bearing.
+/// Contact law constants of a bearing, and the law itself (Eq. 7): the
+/// one copy every roller loop, the per-roller diagnostics and so the
+/// static equilibrium use.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ContactLaw {
     pub stiffness_n_per_m_10_9: f64,
     pub clearance_m: f64,
 }
 
-/// Contact forces (F_x, F_y) of both bearings on their outer rings, N
-/// (Eq. 8): Σ P_i (cos θ_i, sin θ_i) with δ_i = dx cos θ_i + dy sin θ_i −
-/// c0 − c_i (Eq. 16), dx = x1 − x2, dy = y1 − y2, and P_i only where
-/// δ_i > 0, for `S` bearings (two, or one alone). The bearings' rollers
-/// share the cage direction; entry b of `rules`, `approaches_m` and the
-/// result is bearing b.
-///
-/// # Safety
-/// The CPU must support `path` (see [`RollerSet::forces_on`]).
+impl ContactLaw {
+    /// Whether a roller of approach `delta_m` carries a load: δ at least
+    /// the smallest normal f64, the domain of [`pow_10_9_normal`] (a
+    /// subnormal approach, under 1e-307 m, carries none).
+    #[inline(always)]
+    pub fn touches(delta_m: f64) -> bool {
+        delta_m >= f64::MIN_POSITIVE
+    }
+
+    /// P = K_t·δ^(10/9), N, of a roller for which [`Self::touches`] holds.
+    #[inline(always)]
+    pub fn touching_load_n(&self, delta_m: f64) -> f64 {
+        self.stiffness_n_per_m_10_9 * pow_10_9_normal(delta_m)
+    }
+}
+
+/// The roller loop's input for `S` bearings (two, or one alone) at one
+/// instant: entry b of `rules` and `approaches_m` (dx = x1 − x2,
+/// dy = y1 − y2, m) is bearing b; the bearings' rollers share the cage
+/// direction.
 #[inline(always)]
-pub(crate) unsafe fn bearing_forces<const S: usize>(
-    path: InstructionSet,
+pub(crate) fn roller_load<const S: usize>(
+    law: &ContactLaw,
+    rules: [&DepthRule; S],
+    direction: (f64, f64),
+    approaches_m: [(f64, f64); S],
+) -> RollerLoad<S> {
+    RollerLoad {
+        law: *law,
+        direction,
+        sides: std::array::from_fn(|b| rules[b].side_load(approaches_m[b])),
+    }
+}
+
+/// Contact forces (F_x, F_y) of `S` bearings on their outer rings, N
+/// (Eq. 8): Σ P_i (cos θ_i, sin θ_i) with δ_i = dx cos θ_i + dy sin θ_i −
+/// c0 − c_i (Eq. 16), and P_i only where δ_i > 0 (see [`roller_load`]), on
+/// the code path `path`.
+#[inline(always)]
+pub(crate) fn bearing_forces<const S: usize>(
+    path: CodePath,
     set: &RollerSet,
     law: &ContactLaw,
     rules: [&DepthRule; S],
     direction: (f64, f64),
     approaches_m: [(f64, f64); S],
 ) -> [(f64, f64); S] {
-    let side = |rule: &DepthRule, approach_m| {
-        let (race, first_roller_depth_m) = rule.drops();
-        SideLoad {
-            approach_m,
-            race,
-            first_roller_depth_m,
-        }
-    };
-    let load = RollerLoad {
-        law: *law,
-        direction,
-        sides: std::array::from_fn(|b| side(rules[b], approaches_m[b])),
-    };
-    // SAFETY: the caller's contract.
-    unsafe { set.forces_on(path, &load) }
+    set.forces_on(path, &roller_load(law, rules, direction, approaches_m))
 }
 
 #[cfg(test)]

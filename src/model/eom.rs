@@ -5,6 +5,8 @@
 mod derivative;
 mod sample_batch;
 
+pub(crate) use derivative::approach_m;
+
 use crate::speed::{ShaftState, SpeedProfile};
 
 use super::contact::{ContactLaw, DepthRule};

@@ -13,7 +13,8 @@ use super::sampled::Sample;
 use super::stats::Tally;
 use super::{OdeSystem, SolverError};
 
-/// Samples per batch: one AVX-512 vector of f64, two AVX2 vectors.
+/// Samples per batch: the roller loop's eight lanes, two AVX2 vectors of
+/// four f64.
 pub const SAMPLE_BATCH: usize = 8;
 
 /// Up to [`SAMPLE_BATCH`] output samples whose derivatives are wanted.

@@ -21,6 +21,7 @@
 //!   (1986) 135–150.
 
 mod batch;
+mod code_path;
 mod dense;
 mod dopri5;
 mod error;
@@ -35,6 +36,9 @@ mod switch;
 mod system;
 
 pub use batch::{SampleBatch, SAMPLE_BATCH};
+#[cfg(target_arch = "x86_64")]
+pub use code_path::Avx2;
+pub use code_path::CodePath;
 pub use dense::{hermite_cubic, Dopri5Dense};
 pub use dopri5::{dopri5_step, Dopri5Step};
 pub use error::SolverError;

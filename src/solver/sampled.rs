@@ -2,6 +2,7 @@
 //! output rate, independent of the internal step.
 
 use super::batch::PendingSamples;
+use super::code_path::CodePath;
 use super::dopri5::Dopri5Stepper;
 use super::grid::Grid;
 use super::method::{check_dopri, check_rk4_step, check_runaway, Method};
@@ -120,62 +121,40 @@ where
     S: OdeSystem<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the CPU reports AVX-512F.
-        return unsafe { integrate_avx512(system, method, y0, t0_s, fs_hz, n_samples, on_sample) };
+    match CodePath::fastest() {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: a `CodePath::Avx2` exists only on a CPU that reports AVX2.
+        CodePath::Avx2(_) => unsafe {
+            integrate_avx2(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+        },
+        CodePath::Portable => integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample),
     }
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU reports AVX2.
-        return unsafe { integrate_avx2(system, method, y0, t0_s, fs_hz, n_samples, on_sample) };
-    }
+}
+
+/// [`integrate_sampled`]'s body compiled for AVX2, so that the stage
+/// sums, error norm and interpolant over the states run in four-lane
+/// vectors (the baseline gives two-lane SSE2). Element-wise operations, no
+/// fused multiply-add, the same in-order sums: the baseline's bits.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn integrate_avx2<S, const N: usize, F, E>(
+    system: &S,
+    method: &Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
+    on_sample: F,
+) -> Result<Stats, SolverError<E>>
+where
+    S: OdeSystem<N>,
+    F: FnMut(Sample<'_, N>) -> Result<(), E>,
+{
     integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
 }
-
-/// Defines `$name`, [`integrate_sampled`]'s body compiled with the target
-/// feature `$feature` (one copy per feature, so the stage sums, error norm
-/// and interpolant over the states run in that feature's vectors).
-macro_rules! compiled_for {
-    ($(#[$doc:meta])* $name:ident, $feature:literal) => {
-        $(#[$doc])*
-        ///
-        /// # Safety
-        #[doc = concat!("The CPU must support ", $feature, ".")]
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = $feature)]
-        unsafe fn $name<S, const N: usize, F, E>(
-            system: &S,
-            method: &Method,
-            y0: [f64; N],
-            t0_s: f64,
-            fs_hz: f64,
-            n_samples: usize,
-            on_sample: F,
-        ) -> Result<Stats, SolverError<E>>
-        where
-            S: OdeSystem<N>,
-            F: FnMut(Sample<'_, N>) -> Result<(), E>,
-        {
-            integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
-        }
-    };
-}
-
-compiled_for!(
-    /// [`integrate_sampled`] compiled for AVX-512F: 512-bit vectors over the
-    /// 24 states (the baseline gives two-lane SSE2). Element-wise operations
-    /// and the same in-order sums, so the same bits as the baseline.
-    integrate_avx512,
-    "avx512f"
-);
-
-compiled_for!(
-    /// [`integrate_sampled`] compiled for AVX2 (four-lane vectors; no FMA,
-    /// so again the baseline's bits), for CPUs without AVX-512F.
-    integrate_avx2,
-    "avx2"
-);
 
 /// The body of [`integrate_sampled`], inlined (with the steppers and the
 /// sample loop) into each compiled copy.
@@ -302,24 +281,24 @@ mod tests {
     }
 
     #[test]
-    fn the_avx512_copy_gives_the_baseline_bits() {
+    fn the_avx2_copy_gives_the_portable_bits() {
         #[cfg(target_arch = "x86_64")]
         {
-            if !std::arch::is_x86_feature_detected!("avx512f") {
-                println!("skipped: this CPU has no AVX-512F");
+            if crate::solver::Avx2::detect().is_none() {
+                println!("skipped: this CPU has no AVX2");
                 return;
             }
             for method in [Method::rk4(1e-3), Method::dormand_prince(1e-6, 1e-12)] {
-                let record = |avx512: bool| {
+                let record = |avx2: bool| {
                     let mut out = Vec::new();
                     let sink = |s: Sample<'_, 2>| -> Result<(), ()> {
                         out.push((s.y[0].to_bits(), s.dydt[1].to_bits()));
                         Ok(())
                     };
                     let y0 = [1e-3, 0.0];
-                    let stats = if avx512 {
+                    let stats = if avx2 {
                         // SAFETY: checked above.
-                        unsafe { integrate_avx512(&Driven, &method, y0, 0.0, 3000.0, 3000, sink) }
+                        unsafe { integrate_avx2(&Driven, &method, y0, 0.0, 3000.0, 3000, sink) }
                     } else {
                         integrate(&Driven, &method, y0, 0.0, 3000.0, 3000, sink)
                     }

@@ -6,9 +6,9 @@ use crate::speed::trig::sin_cos_lanes;
 use crate::speed::ShaftState;
 
 use super::super::contact::{bearing_forces, DepthRule};
-use super::super::roller_loop::InstructionSet;
 use super::{BearingModel, SampledBearings};
 use crate::model::{Side, STATE_LEN};
+use crate::solver::CodePath;
 
 impl OdeSystem<STATE_LEN> for BearingModel {
     #[inline]
@@ -125,46 +125,35 @@ impl BearingModel {
     /// same bits.
     #[inline(always)]
     fn on_fastest_path(&self, call: Call<'_>) {
-        match self.rollers.isa() {
+        match self.rollers.path() {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
-            InstructionSet::Avx512 => unsafe { self.on_avx512(call) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
-            InstructionSet::Avx2 => unsafe { self.on_avx2(call) },
-            // SAFETY: the baseline runs on every CPU.
-            InstructionSet::Baseline => unsafe { self.run(InstructionSet::Baseline, call) },
+            // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
+            path @ CodePath::Avx2(_) => unsafe { self.on_avx2(path, call) },
+            CodePath::Portable => self.run(CodePath::Portable, call),
         }
     }
 
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    unsafe fn on_avx512(&self, call: Call<'_>) {
-        self.run(InstructionSet::Avx512, call)
-    }
-
+    /// # Safety
+    /// The CPU must support AVX2 (`path` is its [`CodePath::Avx2`]).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn on_avx2(&self, call: Call<'_>) {
-        self.run(InstructionSet::Avx2, call)
+    unsafe fn on_avx2(&self, path: CodePath, call: Call<'_>) {
+        self.run(path, call)
     }
 
-    /// # Safety
-    /// The CPU must support `path`.
     #[inline(always)]
-    unsafe fn run(&self, path: InstructionSet, call: Call<'_>) {
+    fn run(&self, path: CodePath, call: Call<'_>) {
         match call {
             Call::One { part, t_s, y, dydt } => self.derivative(path, part, t_s, y, dydt),
             Call::Batch { part, batch } => self.derivative_batch(path, part, batch),
         }
     }
 
-    /// # Safety
-    /// The CPU must support `path`.
+    /// Derivative `part` at (`t_s`, `y`) on the code path `path`.
     #[inline(always)]
-    pub(super) unsafe fn derivative(
+    pub(super) fn derivative(
         &self,
-        path: InstructionSet,
+        path: CodePath,
         part: Part,
         t_s: f64,
         y: &[f64; STATE_LEN],
@@ -173,7 +162,6 @@ impl BearingModel {
         let (at, phase) = self.instant_with_phase(t_s);
         match part {
             Part::Full | Part::BothSample => {
-                // SAFETY: the caller's contract.
                 let [force_r, force_l] = bearing_forces(
                     path,
                     &self.rollers,
@@ -193,7 +181,6 @@ impl BearingModel {
                 // The right bearing is the first of the pair, so its packed
                 // contacts and their lanes are the same alone: the same bits
                 // as `Full`'s right channels.
-                // SAFETY: the caller's contract.
                 let [force_r] = bearing_forces(
                     path,
                     &self.rollers,
@@ -375,7 +362,7 @@ impl BearingModel {
 
 /// Inner-ring minus outer-ring displacement (dx, dy) of `side`, m (Eq. 16).
 #[inline(always)]
-pub(super) fn approach_m(side: Side, y: &[f64; STATE_LEN]) -> (f64, f64) {
+pub(crate) fn approach_m(side: Side, y: &[f64; STATE_LEN]) -> (f64, f64) {
     let d = side.dofs();
     (
         y[d.inner_x.position()] - y[d.outer_x.position()],

@@ -4,25 +4,21 @@
 use crate::solver::SampleBatch;
 use crate::speed::trig::sin_cos_lanes;
 
-use super::super::roller_loop::{
-    BatchForce, BatchLoad, BatchRace, BatchSide, InstructionSet, BATCH, NO_RACE,
-};
+use super::super::roller_loop::{BatchForce, BatchLoad, BatchRace, BatchSide, BATCH, NO_RACE};
 use super::derivative::{approach_m, Instant, Part};
 use super::BearingModel;
 use crate::model::{Side, STATE_LEN};
+use crate::solver::CodePath;
 
 impl BearingModel {
     /// Derivative `part` at every sample of `batch`: the same bits as
     /// [`Self::derivative`] sample by sample. The contact forces come from
     /// the roller loop across samples when the rollers in contact are the
-    /// same at all of them, else sample by sample.
-    ///
-    /// # Safety
-    /// The CPU must support `path`.
+    /// same at all of them, else sample by sample (on `path`).
     #[inline(always)]
-    pub(super) unsafe fn derivative_batch(
+    pub(super) fn derivative_batch(
         &self,
-        path: InstructionSet,
+        path: CodePath,
         part: Part,
         batch: &mut SampleBatch<STATE_LEN>,
     ) {
@@ -45,7 +41,6 @@ impl BearingModel {
         };
         let Some([right, left]) = forces else {
             for i in 0..batch.len {
-                // SAFETY: the caller's contract.
                 self.derivative(path, part, batch.t_s[i], &batch.y[i], &mut batch.dydt[i]);
             }
             return;

@@ -22,7 +22,6 @@ use crate::model::contact::{
 ///
 /// # Safety
 /// The CPU must support AVX2.
-#[cfg(test)]
 #[target_feature(enable = "avx2")]
 pub(super) unsafe fn forces<const S: usize>(
     set: &RollerSet,
@@ -164,9 +163,9 @@ unsafe fn accumulate<const V: usize, const S: usize>(
     }
 }
 
-/// All-ones in the lanes l (0–3) with `lo` ≤ `at` + l < `hi`: the four-lane
-/// [`range_mask`](super::range_mask), compared in vector lanes (building
-/// the mask from its bits one lane at a time cost 5 % of a replication).
+/// All-ones in the lanes l (0–3) with `lo` ≤ `at` + l < `hi`, compared in
+/// vector lanes (building the mask from its bits one lane at a time cost
+/// 5 % of a replication).
 #[inline(always)]
 unsafe fn lanes_within(lo: usize, hi: usize, at: usize) -> __m256d {
     // Indices are below PACK_LEN, far inside i64.
@@ -180,8 +179,8 @@ unsafe fn lanes_within(lo: usize, hi: usize, at: usize) -> __m256d {
 const ALL_TOUCH: usize = 0b1111;
 
 /// For each 4-bit mask of touching lanes, the 32-bit lane order that moves
-/// those f64 lanes, in order, to the front (the rest is don't-care): AVX2's
-/// stand-in for AVX-512's compress.
+/// those f64 lanes, in order, to the front (the rest is don't-care): AVX2
+/// has no compress instruction.
 const COMPRESS: [[i32; 8]; 16] = compress_table();
 
 /// The number of set bits of each 4-bit touch mask (a table, not
@@ -296,7 +295,7 @@ mod tests {
 
     #[test]
     fn the_compress_table_moves_each_masks_lanes_to_the_front_in_order() {
-        if !std::arch::is_x86_feature_detected!("avx2") {
+        if crate::solver::Avx2::detect().is_none() {
             eprintln!("skipped: this CPU has no AVX2");
             return;
         }

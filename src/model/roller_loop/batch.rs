@@ -24,7 +24,7 @@
 //! vector instructions of the code path it is compiled for; element-wise
 //! IEEE operations give the same bits on every path.
 
-use super::{deflection, lane_total, RaceFault, RollerSet, SideLoad, LANES};
+use super::{lane_total, RaceFault, RollerSet, SideLoad, LANES};
 use crate::model::contact::{pow_10_9_normal, ContactLaw};
 use crate::solver::SAMPLE_BATCH;
 
@@ -121,9 +121,10 @@ impl RollerSet {
                 for l in 0..BATCH {
                     let (c, s) = self.direction(i, cos_set[l], sin_set[l]);
                     let delta =
-                        deflection(&side.lane(l), &load.law, c, s, self.gap_m[i], self.first[i]);
+                        side.lane(l)
+                            .deflection_m(&load.law, c, s, self.gap_m[i], self.first[i]);
                     (held.delta[at + l], held.cos[at + l], held.sin[at + l]) = (delta, c, s);
-                    touching += usize::from(delta >= f64::MIN_POSITIVE);
+                    touching += usize::from(ContactLaw::touches(delta));
                 }
                 if touching == 0 {
                     continue;
@@ -194,9 +195,10 @@ impl Held {
 
 #[cfg(test)]
 mod tests {
-    use super::super::tests::{code_paths, loads};
-    use super::super::{InstructionSet, RollerLoad};
+    use super::super::tests::loads;
+    use super::super::RollerLoad;
     use super::*;
+    use crate::solver::CodePath;
 
     /// Eight consecutive loads of `loads` as one batch, every angle and
     /// approach moved on by `spread` of the gap between two loads.
@@ -247,51 +249,39 @@ mod tests {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    unsafe fn on_avx512(set: &RollerSet, load: &BatchLoad<2>) -> Option<[BatchForce; 2]> {
-        set.batch_forces(load)
-    }
-
-    #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn on_avx2(set: &RollerSet, load: &BatchLoad<2>) -> Option<[BatchForce; 2]> {
         set.batch_forces(load)
     }
 
-    /// The batch, compiled for `isa`.
-    fn forces(
-        set: &RollerSet,
-        isa: InstructionSet,
-        load: &BatchLoad<2>,
-    ) -> Option<[BatchForce; 2]> {
-        match isa {
+    /// The batch, compiled for `path`.
+    fn forces(set: &RollerSet, path: CodePath, load: &BatchLoad<2>) -> Option<[BatchForce; 2]> {
+        match path {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: only asked for when the CPU reports it.
-            InstructionSet::Avx512 => unsafe { on_avx512(set, load) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: as above.
-            InstructionSet::Avx2 => unsafe { on_avx2(set, load) },
-            InstructionSet::Baseline => set.batch_forces(load),
+            // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
+            CodePath::Avx2(_) => unsafe { on_avx2(set, load) },
+            CodePath::Portable => set.batch_forces(load),
         }
     }
 
     #[test]
     fn a_batch_gives_each_samples_own_bits_or_declines() {
-        let paths = code_paths();
+        let paths = CodePath::available();
         let loads = loads();
         // 64 rollers put up to ~40 contacts in a bearing, several per lane
         // of the accumulators, where the order of the sums shows.
         for count in [3, 17, 64] {
-            let set = RollerSet::with_isa(count, InstructionSet::Baseline);
+            let set = RollerSet::with_path(count, CodePath::Portable);
             let (mut taken, mut declined) = (0, 0);
             for start in 0..loads.len() - BATCH - 1 {
                 // Close samples (the sample loop's) and spread ones, whose
                 // rollers in contact differ.
                 for spread in [1e-3, 1.0] {
                     let (load, lanes) = batch(&loads[start..], spread);
-                    let found = forces(&set, InstructionSet::Baseline, &load);
-                    for &isa in &paths[1..] {
-                        assert_eq!(forces(&set, isa, &load), found, "{isa:?}, N0 = {count}");
+                    let found = forces(&set, CodePath::Portable, &load);
+                    for &path in &paths[1..] {
+                        let name = path.name();
+                        assert_eq!(forces(&set, path, &load), found, "{name}, N0 = {count}");
                     }
                     let Some(found) = found else {
                         declined += 1;

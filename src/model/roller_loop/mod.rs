@@ -18,31 +18,30 @@
 //! costly part, takes three vectors of eight instead of the five or six
 //! that the rollers' chunks straddle.
 //!
-//! On x86-64 with AVX-512F or AVX2 (detected at run time,
-//! [`InstructionSet`]) the passes use 512- or 256-bit vectors (`avx512.rs`,
-//! `avx2.rs`); elsewhere the same operations run lane by lane
-//! ([`RollerSet::forces_portable`]). Every path does the same IEEE
-//! operations in the same order: packed entry k goes to lane k mod 8 of its
-//! bearing's accumulator, and the lanes are added in a fixed order
-//! ([`lane_total`]). So all paths give the same bits (tested).
+//! On a CPU with AVX2 ([`CodePath`]) the passes use 256-bit vectors
+//! (`avx2.rs`); elsewhere the same operations run lane by lane
+//! ([`RollerSet::forces_portable`], the reference every fast path is
+//! tested against). Every path does the same IEEE operations in the same
+//! order: packed entry k goes to lane k mod 8 of its bearing's
+//! accumulator, and the lanes are added in a fixed order ([`lane_total`]).
+//! So all paths give the same bits (tested).
 
 use std::mem::MaybeUninit;
 
-use super::contact::{pow_10_9_normal, ContactLaw};
+use super::contact::ContactLaw;
 use super::MAX_ROLLERS;
+use crate::solver::CodePath;
 
 pub(crate) use batch::{BatchForce, BatchLoad, BatchRace, BatchSide, BATCH};
 
 #[cfg(target_arch = "x86_64")]
 mod avx2;
-#[cfg(target_arch = "x86_64")]
-mod avx512;
 mod batch;
 #[cfg(test)]
 mod tests;
 
-/// Rollers (and packed contacts) evaluated side by side: one AVX-512 vector
-/// of eight f64, or two AVX2 vectors of four.
+/// Rollers (and packed contacts) evaluated side by side: two AVX2 vectors
+/// of four f64.
 pub(crate) const LANES: usize = 8;
 
 /// Bearings one call handles at most (the model has two).
@@ -55,35 +54,6 @@ const PACK_LEN: usize = MAX_SIDES * MAX_ROLLERS + LANES;
 /// Extra gap given to the padding lanes, m: far beyond any deflection the
 /// solver's runaway bound allows, so a padding lane never touches.
 const PADDING_GAP_M: f64 = 1.0;
-
-/// The code path the roller loop runs on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum InstructionSet {
-    /// The target's baseline (SSE2 on x86-64).
-    Baseline,
-    /// AVX2, detected at run time.
-    #[cfg(target_arch = "x86_64")]
-    Avx2,
-    /// AVX-512F, detected at run time.
-    #[cfg(target_arch = "x86_64")]
-    Avx512,
-}
-
-impl InstructionSet {
-    /// The widest one this CPU supports.
-    pub fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                return Self::Avx512;
-            }
-            if std::arch::is_x86_feature_detected!("avx2") {
-                return Self::Avx2;
-            }
-        }
-        Self::Baseline
-    }
-}
 
 /// A race fault as the loop tests it: a roller at direction (c, s) drops by
 /// `depth_m` when c·cos θ_c + s·sin θ_c > `cos_half_arc` (Eqs. 10, 12).
@@ -126,6 +96,35 @@ pub(crate) struct SideLoad {
     pub first_roller_depth_m: f64,
 }
 
+impl SideLoad {
+    /// The two fault drops of a roller at direction (c, s), m (c_change of
+    /// Eq. 16): its own defect's (`first` is 1 for roller 1, else 0) and
+    /// the race fault's. At most one is non-zero (a bearing has one fault).
+    #[inline(always)]
+    pub fn drops_m(&self, c: f64, s: f64, first: f64) -> (f64, f64) {
+        let own = first * self.first_roller_depth_m;
+        let race = if self.race.covers(c, s) {
+            self.race.depth_m
+        } else {
+            0.0
+        };
+        (own, race)
+    }
+
+    /// Approach δ of a roller at direction (c, s), m (Eq. 16), in the
+    /// operation order every path uses: projection, clearance, padding
+    /// gap (`gap`, zero for a roller), roller-1 defect, then the race
+    /// fault.
+    #[inline(always)]
+    pub fn deflection_m(&self, law: &ContactLaw, c: f64, s: f64, gap: f64, first: f64) -> f64 {
+        let (dx, dy) = self.approach_m;
+        let (own, race) = self.drops_m(c, s, first);
+        let mut delta = dx * c + dy * s - law.clearance_m - gap - own;
+        delta -= race;
+        delta
+    }
+}
+
 /// Everything `S` bearings' force sums need at one instant. The bearings
 /// share the contact law and the roller set's direction (one cage angle).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -147,20 +146,21 @@ pub(crate) struct RollerSet {
     pub offset_cos: [f64; MAX_ROLLERS],
     pub offset_sin: [f64; MAX_ROLLERS],
     /// 0 for a roller, [`PADDING_GAP_M`] for a padding lane.
-    pub(super) gap_m: [f64; MAX_ROLLERS],
+    pub gap_m: [f64; MAX_ROLLERS],
     /// 1 for roller 1 (the one a roller defect is on), 0 elsewhere.
-    pub(super) first: [f64; MAX_ROLLERS],
-    isa: InstructionSet,
+    pub first: [f64; MAX_ROLLERS],
+    path: CodePath,
 }
 
 impl RollerSet {
     /// `count` ≤ [`MAX_ROLLERS`] (checked by parameter validation).
     pub fn new(count: usize) -> Self {
-        Self::with_isa(count, InstructionSet::detect())
+        Self::with_path(count, CodePath::fastest())
     }
 
-    /// As [`Self::new`], on a chosen code path.
-    pub fn with_isa(count: usize, isa: InstructionSet) -> Self {
+    /// As [`Self::new`], on a chosen code path (one this CPU runs: a
+    /// [`CodePath`] exists only for those).
+    pub fn with_path(count: usize, path: CodePath) -> Self {
         let count = count.min(MAX_ROLLERS);
         let padded = count.div_ceil(LANES) * LANES;
         let mut offset_cos = [0.0; MAX_ROLLERS];
@@ -181,14 +181,14 @@ impl RollerSet {
             offset_sin,
             gap_m,
             first,
-            isa,
+            path,
         }
     }
 
     /// The code path this set runs on.
     #[inline(always)]
-    pub fn isa(&self) -> InstructionSet {
-        self.isa
+    pub fn path(&self) -> CodePath {
+        self.path
     }
 
     /// cos θ_i, sin θ_i of roller `i` (0-based) when roller 1 is at the angle
@@ -200,45 +200,34 @@ impl RollerSet {
     }
 
     /// Σ P_i (cos θ_i, sin θ_i), N, of each of the `S` ≤ [`MAX_SIDES`]
-    /// bearings, on this set's code path: the safe entry the tests compare
-    /// paths through (the right-hand side, compiled per path, calls
-    /// [`Self::forces_on`]).
-    #[cfg(test)]
+    /// bearings, on this set's code path, out of line: for the per-roller
+    /// diagnostics and the tests (the right-hand side, compiled per path,
+    /// calls [`Self::forces_on`]).
     pub fn forces<const S: usize>(&self, load: &RollerLoad<S>) -> [(f64, f64); S] {
         const { assert!(S >= 1 && S <= MAX_SIDES) };
-        match self.isa {
+        match self.path {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx2` is only chosen when the CPU reports AVX2.
-            InstructionSet::Avx2 => unsafe { avx2::forces(self, load) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx512` is only chosen when the CPU reports AVX-512F.
-            InstructionSet::Avx512 => unsafe { avx512::forces(self, load) },
-            InstructionSet::Baseline => self.forces_portable(load),
+            // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
+            CodePath::Avx2(_) => unsafe { avx2::forces(self, load) },
+            CodePath::Portable => self.forces_portable(load),
         }
     }
 
     /// [`Self::forces`] on the code path `path`, inlined into the caller:
-    /// for a caller compiled for that path (the right-hand side's versions),
+    /// for a caller compiled for that path (the right-hand side's copies),
     /// where `path` is a constant and the match folds away.
-    ///
-    /// # Safety
-    /// The CPU must support `path` (it must be this set's [`Self::isa`] or
-    /// narrower).
     #[inline(always)]
-    pub unsafe fn forces_on<const S: usize>(
+    pub fn forces_on<const S: usize>(
         &self,
-        path: InstructionSet,
+        path: CodePath,
         load: &RollerLoad<S>,
     ) -> [(f64, f64); S] {
         const { assert!(S >= 1 && S <= MAX_SIDES) };
         match path {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: the caller's contract.
-            InstructionSet::Avx2 => unsafe { avx2::forces_inline(self, load) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: the caller's contract.
-            InstructionSet::Avx512 => unsafe { avx512::forces_inline(self, load) },
-            InstructionSet::Baseline => self.forces_portable(load),
+            // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
+            CodePath::Avx2(_) => unsafe { avx2::forces_inline(self, load) },
+            CodePath::Portable => self.forces_portable(load),
         }
     }
 
@@ -250,8 +239,8 @@ impl RollerSet {
         for (b, side) in load.sides.iter().enumerate() {
             for i in 0..self.padded {
                 let (c, s) = self.direction(i, cos_set, sin_set);
-                let delta = deflection(side, &load.law, c, s, self.gap_m[i], self.first[i]);
-                if delta >= f64::MIN_POSITIVE {
+                let delta = side.deflection_m(&load.law, c, s, self.gap_m[i], self.first[i]);
+                if ContactLaw::touches(delta) {
                     // SAFETY: at most S·padded ≤ PACK_LEN entries are pushed.
                     unsafe { pack.write(pack.len, [delta, c, s]) };
                     pack.len += 1;
@@ -266,7 +255,7 @@ impl RollerSet {
             for k in start..pack.ends[b] {
                 // SAFETY: k < len, written above.
                 let [delta, c, s] = unsafe { pack.read(k) };
-                let p = load.law.stiffness_n_per_m_10_9 * pow_10_9_normal(delta);
+                let p = load.law.touching_load_n(delta);
                 acc[0][k % LANES] += p * c;
                 acc[1][k % LANES] += p * s;
             }
@@ -274,18 +263,6 @@ impl RollerSet {
         }
         acc.map(|[x, y]| (lane_total(&x), lane_total(&y)))
     }
-}
-
-/// Approach of a roller at direction (c, s) of one bearing, m (Eq. 16),
-/// in the operation order every path uses: projection, clearance, padding
-/// gap, roller-1 defect, then the race fault.
-#[inline(always)]
-fn deflection(side: &SideLoad, law: &ContactLaw, c: f64, s: f64, gap: f64, first: f64) -> f64 {
-    let (dx, dy) = side.approach_m;
-    let race = side.race;
-    let mut delta = dx * c + dy * s - law.clearance_m - gap - first * side.first_roller_depth_m;
-    delta -= if race.covers(c, s) { race.depth_m } else { 0.0 };
-    delta
 }
 
 /// The packed contacts: deflection, cos and sin of each touching roller,
@@ -348,19 +325,6 @@ impl Pack {
             }
         }
     }
-}
-
-/// Lanes `l` of the packed group starting at entry `j` with
-/// `lo` ≤ j + l < `hi`, as a bit mask.
-#[inline(always)]
-pub(super) fn range_mask(lo: usize, hi: usize, j: usize) -> u8 {
-    let below = |end: usize| -> u8 {
-        match end.saturating_sub(j) {
-            n if n >= LANES => u8::MAX,
-            n => (1u8 << n) - 1,
-        }
-    };
-    below(hi) & !below(lo)
 }
 
 /// Σ of the eight lanes in a fixed order: lanes l and l + 4 first (one

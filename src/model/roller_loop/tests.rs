@@ -1,5 +1,6 @@
 use super::*;
 use crate::model::contact::pow_10_9;
+use crate::solver::CodePath;
 
 #[test]
 fn roller_directions_are_unit_and_evenly_spaced() {
@@ -137,37 +138,23 @@ fn a_bearing_out_of_contact_gives_exactly_zero() {
     assert_eq!(set.forces(&load), [(0.0, 0.0); 2]);
 }
 
-/// The code paths this CPU runs, the baseline first.
-pub(super) fn code_paths() -> Vec<InstructionSet> {
-    let mut paths = vec![InstructionSet::Baseline];
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            paths.push(InstructionSet::Avx2);
-        }
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            paths.push(InstructionSet::Avx512);
-        } else {
-            // Said, not silent: on such a CPU the AVX-512 copy is compiled
-            // but not compared.
-            println!("skipped: this CPU has no AVX-512F; its roller loop is not compared");
-        }
-    }
-    paths
-}
-
 #[test]
 fn every_code_path_gives_the_same_bits() {
-    let paths = code_paths();
+    let paths = CodePath::available();
+    if paths.len() == 1 {
+        // Said, not silent: on such a CPU only the reference runs.
+        println!("skipped: this CPU runs only the portable roller loop");
+    }
     for count in [3, 17, 64] {
-        let baseline = RollerSet::with_isa(count, InstructionSet::Baseline);
-        for &isa in &paths[1..] {
-            let set = RollerSet::with_isa(count, isa);
+        let baseline = RollerSet::with_path(count, CodePath::Portable);
+        for &path in &paths[1..] {
+            let isa = path.name();
+            let set = RollerSet::with_path(count, path);
             for load in loads() {
                 assert_eq!(
                     baseline.forces(&load),
                     set.forces(&load),
-                    "{isa:?}, N0 = {count}"
+                    "{isa}, N0 = {count}"
                 );
                 let one = RollerLoad {
                     law: load.law,
@@ -177,20 +164,11 @@ fn every_code_path_gives_the_same_bits() {
                 assert_eq!(
                     baseline.forces(&one),
                     set.forces(&one),
-                    "{isa:?}, N0 = {count}, one bearing"
+                    "{isa}, N0 = {count}, one bearing"
                 );
             }
         }
     }
-    println!("code paths compared: {paths:?}");
-}
-
-#[test]
-fn range_masks_select_the_lanes_of_a_span() {
-    assert_eq!(range_mask(0, 3, 0), 0b0000_0111);
-    assert_eq!(range_mask(3, 11, 0), 0b1111_1000);
-    assert_eq!(range_mask(3, 11, 8), 0b0000_0111);
-    assert_eq!(range_mask(0, 40, 16), 0xFF);
-    assert_eq!(range_mask(9, 9, 8), 0);
-    assert_eq!(range_mask(0, 5, 8), 0);
+    let names: Vec<_> = paths.iter().map(|p| p.name()).collect();
+    println!("code paths compared: {}", names.join(", "));
 }
