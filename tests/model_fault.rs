@@ -7,6 +7,7 @@ use axlebox::model::{
     fault_depth_m, BearingModel, Fault, FaultKind, ModelParams, PassageContact, Side, Variant,
     LOAD_ZONE_CENTRE_RAD,
 };
+use axlebox::solver::OdeSystem;
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 
 /// Depth by the printed formula r_g − √(r_g² − (L0/2)²) agrees with the
@@ -216,4 +217,66 @@ fn passages_solve_the_angle_equation_under_variable_speed() {
     assert!(events.windows(2).all(|w| w[1].time_s > w[0].time_s));
     // Nothing turns before 0.2 s.
     assert!(events[0].time_s > 0.2);
+}
+
+/// Relative agreement of Σ P_i (cos θ_i, sin θ_i), summed here roller by
+/// roller, with the resultant the roller loop sums in its lane order: the
+/// two orders of ≤ 17 same-signed terms differ by a few ulp.
+const SUM_ORDER_REL_TOL: f64 = 1e-13;
+
+/// The per-roller diagnostics are the contact the right-hand side
+/// integrates: the resultant is its force bit for bit (read back from the
+/// outer ring's horizontal acceleration at zero outer-ring position and
+/// velocity, where Eq. 2 leaves only F_x·cos(α + β)/m2), and the roller
+/// loads add up to it.
+#[test]
+fn contacts_are_the_forces_the_right_hand_side_integrates() {
+    let speed = SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal));
+    for variant in Variant::BOTH {
+        for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+            let m = model(kind, variant, speed.clone());
+            let (_, cos_outer) = m.contact_projections();
+            let inv_m2 = 1.0 / m.params().rings.outer_ring_mass_kg;
+            let mut y = m.equilibrium(2.0).unwrap();
+            // Outer rings at rest at the origin, the same approaches.
+            for side in [Side::Right, Side::Left] {
+                let d = side.dofs();
+                for (inner, outer) in [(d.inner_x, d.outer_x), (d.inner_y, d.outer_y)] {
+                    y[inner.position()] -= y[outer.position()];
+                    y[outer.position()] = 0.0;
+                }
+            }
+            let mut dydt = [0.0; 24];
+            let mut loaded = 0;
+            for k in 0..2000 {
+                let t_s = 2.0 + 1e-5 * k as f64;
+                m.rhs(t_s, &y, &mut dydt);
+                for side in [Side::Right, Side::Left] {
+                    let c = m.contacts(t_s, &y, side);
+                    let what = format!("{variant:?} {kind:?} {side:?} t = {t_s}");
+                    let want = dydt[side.dofs().outer_x.velocity()];
+                    assert_eq!(
+                        ((c.force_x_n * cos_outer) * inv_m2).to_bits(),
+                        want.to_bits(),
+                        "{what}"
+                    );
+                    let (mut fx, mut fy) = (0.0, 0.0);
+                    for i in 0..c.count {
+                        fx += c.load_n[i] * c.angle_rad[i].cos();
+                        fy += c.load_n[i] * c.angle_rad[i].sin();
+                    }
+                    let scale = c.force_x_n.hypot(c.force_y_n);
+                    assert!(
+                        (fx - c.force_x_n).abs() <= SUM_ORDER_REL_TOL * scale
+                            && (fy - c.force_y_n).abs() <= SUM_ORDER_REL_TOL * scale,
+                        "{what}: ({fx}, {fy}) vs ({}, {})",
+                        c.force_x_n,
+                        c.force_y_n
+                    );
+                    loaded += c.loaded_rollers();
+                }
+            }
+            assert!(loaded > 0, "{variant:?} {kind:?}: no roller loaded");
+        }
+    }
 }

@@ -3,10 +3,11 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::contact::DepthRule;
+use super::contact::{roller_load, ContactLaw};
+use super::eom::approach_m;
 use super::fault::FaultKind;
 use super::variant::FaultKinematics;
-use super::{pow_10_9, BearingModel, Side, MAX_ROLLERS, STATE_LEN};
+use super::{BearingModel, Side, MAX_ROLLERS, STATE_LEN};
 use crate::speed::RAD_S_PER_RPM;
 
 /// The channels of one bearing.
@@ -51,7 +52,9 @@ pub struct BearingContacts {
     /// Contact load P_i, N (Eq. 7).
     pub load_n: [f64; MAX_ROLLERS],
     /// Resultant F_x, F_y on the outer ring before the cos(α ± β)
-    /// projections, N (Eq. 8).
+    /// projections, N (Eq. 8): the right-hand side's, bit for bit (its
+    /// order of summation, so not exactly Σ `load_n`·cos θ_i in roller
+    /// order).
     pub force_x_n: f64,
     pub force_y_n: f64,
 }
@@ -61,7 +64,7 @@ impl BearingContacts {
     pub fn total_load_n(&self) -> f64 {
         self.load_n[..self.count].iter().sum()
     }
-    /// Rollers with δ_i > 0.
+    /// Rollers carrying a load (δ_i > 0).
     pub fn loaded_rollers(&self) -> usize {
         self.load_n[..self.count]
             .iter()
@@ -129,50 +132,46 @@ impl BearingModel {
         }
     }
 
-    /// Roller angles, approaches, fault depths and loads of `side` at (`t_s`, `y`),
-    /// by the same rules as the right-hand side.
+    /// Roller angles, approaches, fault depths and loads of `side` at
+    /// (`t_s`, `y`), and the resultant: the right-hand side's own terms
+    /// ([`Self::instant`]), deflection (`SideLoad::deflection_m`) and
+    /// contact law ([`ContactLaw`]), and the resultant from the roller
+    /// loop itself, both bearings at once as the right-hand side calls it.
+    /// So they are the forces integrated, bit for bit.
     pub fn contacts(&self, t_s: f64, y: &[f64; STATE_LEN], side: Side) -> BearingContacts {
-        // The right-hand side's own shared terms, so the rules are its.
         let at = self.instant(t_s);
-        let (set, rule) = (at.set, at.rule(side));
-        let d = side.dofs();
-        let dx = y[d.inner_x.position()] - y[d.outer_x.position()];
-        let dy = y[d.inner_y.position()] - y[d.outer_y.position()];
+        let load = roller_load(
+            &self.law,
+            [&at.rule_r, &at.rule_l],
+            at.set,
+            [approach_m(Side::Right, y), approach_m(Side::Left, y)],
+        );
+        let b = match side {
+            Side::Right => 0,
+            Side::Left => 1,
+        };
+        let (force_x_n, force_y_n) = self.rollers.forces(&load)[b];
         let mut out = BearingContacts {
             count: self.rollers.count,
             angle_rad: [0.0; MAX_ROLLERS],
             deflection_m: [0.0; MAX_ROLLERS],
             fault_depth_m: [0.0; MAX_ROLLERS],
             load_n: [0.0; MAX_ROLLERS],
-            force_x_n: 0.0,
-            force_y_n: 0.0,
+            force_x_n,
+            force_y_n,
         };
+        let (set, bearing) = (&self.rollers, &load.sides[b]);
         let gamma = self.roller_set_angle_rad(&at.shaft);
-        for i in 0..self.rollers.count {
-            let (c, s) = self.rollers.direction(i, set.0, set.1);
-            let depth = match rule {
-                DepthRule::Healthy => 0.0,
-                DepthRule::Race {
-                    cos_centre,
-                    sin_centre,
-                    geometry,
-                } if c * cos_centre + s * sin_centre > geometry.cos_half_arc => geometry.depth_m,
-                DepthRule::Race { .. } => 0.0,
-                DepthRule::FirstRoller { depth_m } if i == 0 => depth_m,
-                DepthRule::FirstRoller { .. } => 0.0,
-            };
-            let delta = dx * c + dy * s - self.law.clearance_m - depth;
-            let load = if delta > 0.0 {
-                self.law.stiffness_n_per_m_10_9 * pow_10_9(delta)
-            } else {
-                0.0
-            };
-            out.angle_rad[i] = gamma + TAU * i as f64 / self.rollers.count as f64;
+        for i in 0..set.count {
+            let (c, s) = set.direction(i, at.set.0, at.set.1);
+            let (own, race) = bearing.drops_m(c, s, set.first[i]);
+            let delta = bearing.deflection_m(&self.law, c, s, set.gap_m[i], set.first[i]);
+            out.angle_rad[i] = gamma + TAU * i as f64 / set.count as f64;
             out.deflection_m[i] = delta;
-            out.fault_depth_m[i] = depth;
-            out.load_n[i] = load;
-            out.force_x_n += load * c;
-            out.force_y_n += load * s;
+            out.fault_depth_m[i] = own + race;
+            if ContactLaw::touches(delta) {
+                out.load_n[i] = self.law.touching_load_n(delta);
+            }
         }
         out
     }
