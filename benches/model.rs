@@ -24,13 +24,13 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 const FS_HZ: f64 = 512_000.0;
 /// A time in Eq. 25's oscillating stage, s.
 const MID_PROFILE_S: f64 = 3.3;
-/// Fault width L0 of Sec. 3.3, m.
-const WIDTH_M: f64 = 1e-3;
+/// Fault size L0 of Sec. 3.3, m.
+const SIZE_M: f64 = 1e-3;
 
 fn model(variant: Variant) -> BearingModel {
     BearingModel::new(
         ModelParams::crh_axlebox(),
-        Fault::new(FaultKind::Outer, WIDTH_M),
+        Fault::new(FaultKind::Outer, SIZE_M),
         variant,
         SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
     )

@@ -5,8 +5,7 @@ use std::io::Write;
 
 use axlebox::bearing::{load_bearing_file, resolve_bearing};
 use axlebox::model::{
-    BearingModel, Fault, FaultKind, FaultSpec, ModelError, ModelParams, Side, Variant,
-    LOAD_ZONE_CENTRE_RAD,
+    BearingModel, Fault, FaultKind, ModelError, ModelParams, Side, Variant, LOAD_ZONE_CENTRE_RAD,
 };
 use axlebox::speed::SpeedProfile;
 
@@ -187,20 +186,25 @@ fn too_many_rollers_is_rejected() {
 }
 
 #[test]
-fn fault_width_must_be_positive_and_smaller_than_the_roller() {
+fn fault_size_must_be_positive_and_smaller_than_the_roller() {
     let p = ModelParams::crh_axlebox();
-    for width_m in [0.0, -1e-3, 26.5e-3, 30e-3, f64::NAN] {
-        let msg = build(p, Fault::new(FaultKind::Outer, width_m))
+    for size_m in [0.0, -1e-3, 26.5e-3, 30e-3, f64::NAN] {
+        let msg = build(p, Fault::new(FaultKind::Outer, size_m))
             .unwrap_err()
             .to_string();
-        assert!(msg.contains("width_mm"), "{width_m}: {msg}");
+        // The key a user writes, in a case file or as `--fault-size-mm`.
+        assert!(msg.contains("`fault_size_mm`"), "{size_m}: {msg}");
     }
+    let msg = build(p, Fault::new(FaultKind::Outer, 1e-3).at_angle(f64::NAN))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("`fault_angle_deg`"), "{msg}");
     assert!(build(p, Fault::new(FaultKind::Roller, 26.4e-3)).is_ok());
-    // Healthy ignores the width.
+    // Healthy ignores the size.
     assert!(build(
         p,
         Fault {
-            width_m: -1.0,
+            size_m: -1.0,
             ..Fault::healthy()
         }
     )
@@ -208,24 +212,12 @@ fn fault_width_must_be_positive_and_smaller_than_the_roller() {
 }
 
 #[test]
-fn fault_spec_defaults_and_errors() {
-    let spec: FaultSpec = toml::from_str("kind = \"inner\"\nwidth_mm = 1.0\n").unwrap();
-    let f = spec.build().unwrap();
-    assert_eq!(f.kind, FaultKind::Inner);
-    assert_eq!(f.bearing, Side::Right);
+fn a_fault_defaults_to_the_right_bearing_and_its_kinds_centre() {
+    let f = Fault::new(FaultKind::Inner, 1e-3);
+    assert_eq!((f.kind, f.bearing), (FaultKind::Inner, Side::Right));
     assert_eq!(f.centre_angle_rad, LOAD_ZONE_CENTRE_RAD);
-    assert!((f.width_m - 1e-3).abs() < 1e-18);
-    let spec: FaultSpec =
-        toml::from_str("kind = \"roller\"\nwidth_mm = 1.0\nbearing = \"left\"\n").unwrap();
-    let f = spec.build().unwrap();
+    assert_eq!(f.size_m, 1e-3);
+    let f = Fault::new(FaultKind::Roller, 1e-3).on(Side::Left);
     assert_eq!((f.centre_angle_rad, f.bearing), (0.0, Side::Left));
-    let spec: FaultSpec = toml::from_str("kind = \"outer\"\ncentre_angle_deg = 90.0\n").unwrap();
-    let msg = spec.build().unwrap_err().to_string();
-    assert!(msg.contains("width_mm"), "{msg}");
-    let msg = toml::from_str::<FaultSpec>("kind = \"outer\"\nwidth = 1.0\n")
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("width"), "{msg}");
-    let spec: FaultSpec = toml::from_str("kind = \"none\"\n").unwrap();
-    assert_eq!(spec.build().unwrap().kind, FaultKind::None);
+    assert_eq!(Fault::healthy().kind, FaultKind::None);
 }

@@ -122,18 +122,18 @@ fn the_piece_changes_exactly_where_the_contact_force_jumps() {
 const STEP_ROUNDING_S: f64 = 1e-15;
 
 /// The longest accepted step of `span_s` (start, length) of an Eq. 25 run
-/// with a `fault` `width_m` wide on the right bearing, integrated by
+/// with a `fault` of size `size_m` on the right bearing, integrated by
 /// `method` and sampled at 51.2 kHz, and the model's shortest piece over
 /// it, s.
 fn longest_step_and_shortest_piece_s(
     fault: FaultKind,
-    width_m: f64,
+    size_m: f64,
     method: Method,
     (t0_s, duration_s): (f64, f64),
 ) -> (f64, f64) {
     let fault = match fault {
         FaultKind::None => Fault::healthy(),
-        kind => Fault::new(kind, width_m),
+        kind => Fault::new(kind, size_m),
     };
     let model = BearingModel::new(
         ModelParams::crh_axlebox(),

@@ -11,8 +11,9 @@ pub enum ModelError {
     /// (`table.key`, in the file's units).
     #[error("model parameter `{field}` {rule}")]
     InvalidParameter { field: &'static str, rule: String },
-    /// The fault specification breaks a rule; `field` names the fault key.
-    #[error("fault `{field}` {rule}")]
+    /// The fault breaks a rule; `field` is the simulation key that sets it
+    /// (`fault_size_mm`, `fault_angle_deg`).
+    #[error("fault: `{field}` {rule}")]
     InvalidFault { field: &'static str, rule: String },
     /// The geometry itself is invalid.
     #[error(transparent)]

@@ -1,7 +1,7 @@
 //! Localised faults: where they are, how wide, and the depth and angular
 //! extent they give (Eqs. 10, 12, 14).
 //!
-//! A fault of width L0 is a groove a roller drops into by
+//! A fault of size L0 (its width along the race) is a groove a roller drops into by
 //! c = r_g − √(r_g² − (L0/2)²) (the same for all three kinds), over an arc
 //! θ_ca = 2·asin(L0/2R) of the outer race (Eq. 10), 2·asin(L0/2r) of the
 //! inner race (Eq. 12) or θ_rc = 2·asin(L0/2r0) of the roller, r0 = d/2
@@ -31,13 +31,14 @@ pub enum FaultKind {
     Roller,
 }
 
-/// A fault: kind, width, which bearing, and its angular position.
+/// A fault: kind, size, which bearing, and its angular position.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fault {
     /// Where the fault is.
     pub kind: FaultKind,
-    /// Fault width L0, m (ignored for [`FaultKind::None`]).
-    pub width_m: f64,
+    /// Fault size L0 (the groove's width along the race), m; ignored for
+    /// [`FaultKind::None`]. A simulation's `fault_size_mm`.
+    pub size_m: f64,
     /// Which bearing carries it.
     pub bearing: Side,
     /// Ring faults: the fault centre θ_c (inner: its angle at t = 0), rad.
@@ -51,19 +52,19 @@ impl Fault {
     pub fn healthy() -> Self {
         Self {
             kind: FaultKind::None,
-            width_m: 0.0,
+            size_m: 0.0,
             bearing: Side::Right,
             centre_angle_rad: LOAD_ZONE_CENTRE_RAD,
         }
     }
 
-    /// A fault of `kind` and width `width_m` on the right bearing at the
+    /// A fault of `kind` and size `size_m` on the right bearing at the
     /// default angle: the load-zone centre for ring faults, 0 for a roller
     /// (Sec. 2.3.3).
-    pub fn new(kind: FaultKind, width_m: f64) -> Self {
+    pub fn new(kind: FaultKind, size_m: f64) -> Self {
         Self {
             kind,
-            width_m,
+            size_m,
             bearing: Side::Right,
             centre_angle_rad: Self::default_centre_angle_rad(kind),
         }
@@ -91,28 +92,29 @@ impl Fault {
     }
 
     /// Depth and arc of this fault in a bearing with `params`, validated:
-    /// the width must be positive and smaller than the roller (L0 < d, and
-    /// L0 < 2·r_g so the depth formula is real).
+    /// the size must be positive and smaller than the roller (L0 < d, and
+    /// L0 < 2·r_g so the depth formula is real). Errors name the
+    /// simulation's keys, `fault_size_mm` and `fault_angle_deg`.
     pub fn geometry(&self, params: &ModelParams) -> Result<FaultGeometry, ModelError> {
         let invalid = |field, rule: String| ModelError::InvalidFault { field, rule };
         if !self.centre_angle_rad.is_finite() {
-            return Err(invalid("centre_angle_deg", "must be a finite angle".into()));
+            return Err(invalid("fault_angle_deg", "must be a finite angle".into()));
         }
         if self.kind == FaultKind::None {
             return Ok(FaultGeometry::NONE);
         }
-        let l0 = self.width_m;
+        let l0 = self.size_m;
         let d = params.geometry.roller_diameter_m;
         let rg = params.rings.roller_section_radius_m;
         if !(l0.is_finite() && l0 > 0.0) {
             return Err(invalid(
-                "width_mm",
+                "fault_size_mm",
                 format!("must be positive (got {} mm)", l0 * 1e3),
             ));
         }
         if l0 >= d || l0 >= 2.0 * rg {
             return Err(invalid(
-                "width_mm",
+                "fault_size_mm",
                 format!(
                     "must be smaller than the roller: L0 = {} mm, d = {} mm, 2·r_g = {} mm",
                     l0 * 1e3,
@@ -137,13 +139,13 @@ impl Fault {
     }
 }
 
-/// Depth a roller drops into a fault of width `width_m`, m (Eqs. 10/12/14):
+/// Depth a roller drops into a fault of size `size_m`, m (Eqs. 10/12/14):
 /// r_g − √(r_g² − (L0/2)²).
 ///
 /// Written as (L0/2)² / (r_g + √(r_g² − (L0/2)²)), the same value without
 /// the cancellation of two nearly equal terms.
-pub fn fault_depth_m(width_m: f64, roller_section_radius_m: f64) -> f64 {
-    let half_sq = 0.25 * width_m * width_m;
+pub fn fault_depth_m(size_m: f64, roller_section_radius_m: f64) -> f64 {
+    let half_sq = 0.25 * size_m * size_m;
     let rg = roller_section_radius_m;
     half_sq / (rg + (rg * rg - half_sq).sqrt())
 }
@@ -177,49 +179,6 @@ impl FaultGeometry {
         } else {
             0.0
         }
-    }
-}
-
-/// A fault as written in a case file, in the paper's units.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FaultSpec {
-    /// `none`, `outer`, `inner` or `roller`.
-    pub kind: FaultKind,
-    /// Fault width L0, mm (required unless `kind = "none"`).
-    #[serde(default)]
-    pub width_mm: Option<f64>,
-    /// `right` (default) or `left`.
-    #[serde(default)]
-    pub bearing: Side,
-    /// Centre angle, degrees; default 270 (load zone) for ring faults, 0 for a roller.
-    #[serde(default)]
-    pub centre_angle_deg: Option<f64>,
-}
-
-impl FaultSpec {
-    /// The SI fault. The width is checked against the bearing later, by
-    /// [`Fault::geometry`].
-    pub fn build(&self) -> Result<Fault, ModelError> {
-        let width_m = match (self.kind, self.width_mm) {
-            (FaultKind::None, _) => 0.0,
-            (_, Some(w)) => w * 1e-3,
-            (_, None) => {
-                return Err(ModelError::InvalidFault {
-                    field: "width_mm",
-                    rule: "is required for an outer, inner or roller fault".into(),
-                })
-            }
-        };
-        let centre_angle_rad = self
-            .centre_angle_deg
-            .map_or(Fault::default_centre_angle_rad(self.kind), f64::to_radians);
-        Ok(Fault {
-            kind: self.kind,
-            width_m,
-            bearing: self.bearing,
-            centre_angle_rad,
-        })
     }
 }
 

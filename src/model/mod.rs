@@ -4,7 +4,7 @@
 //! - [`ModelParams`]: SI parameters (Tables 1–3); [`ModelParams::crh_axlebox`]
 //!   is the paper's bearing with NOTES' corrections, and
 //!   [`ModelParams::from_bearing_file`] reads the bearing file's tables.
-//! - [`Fault`]: none, outer, inner or roller, with width, bearing and angle.
+//! - [`Fault`]: none, outer, inner or roller, with size, bearing and angle.
 //! - [`Variant`]: [`Variant::Paper`] (as published) or
 //!   [`Variant::Consistent`] (reciprocal coupling, load through the rollers,
 //!   exact unbalance, physical fault kinematics); see `docs/model.md`.
@@ -37,8 +37,8 @@ pub use eom::{BearingModel, SampledBearings};
 pub use equilibrium::{Equilibrium, EQUILIBRIUM_RELATIVE_FORCE_TOL};
 pub use error::ModelError;
 pub use fault::{
-    fault_depth_m, Fault, FaultGeometry, FaultKind, FaultSpec, LOAD_ZONE_CENTRE_RAD,
-    ROLLER_INNER_CONTACT_RAD, ROLLER_OUTER_CONTACT_RAD,
+    fault_depth_m, Fault, FaultGeometry, FaultKind, LOAD_ZONE_CENTRE_RAD, ROLLER_INNER_CONTACT_RAD,
+    ROLLER_OUTER_CONTACT_RAD,
 };
 pub use modes::LinearMode;
 pub use outputs::{

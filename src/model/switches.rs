@@ -145,14 +145,14 @@ mod tests {
     fn testing_the_rollers_near_the_fault_gives_the_whole_mask() {
         for variant in Variant::BOTH {
             for kind in [FaultKind::Outer, FaultKind::Inner] {
-                // The sweeps' smallest and largest widths, on either bearing,
+                // The sweeps' smallest and largest sizes, on either bearing,
                 // at the load-zone centre and at an arbitrary angle.
-                for (width_m, side, angle_rad) in [
+                for (size_m, side, angle_rad) in [
                     (2e-4, Side::Right, None),
                     (2e-3, Side::Left, Some(1.234)),
                     (1e-3, Side::Right, Some(-0.3)),
                 ] {
-                    let mut fault = Fault::new(kind, width_m).on(side);
+                    let mut fault = Fault::new(kind, size_m).on(side);
                     if let Some(a) = angle_rad {
                         fault = fault.at_angle(a);
                     }

@@ -5,7 +5,7 @@ use indicatif::ProgressBar;
 use super::channels::{frame, CHANNEL_COUNT};
 use super::{SimulationError, SimulationSpec};
 use crate::bearing::{resolve_bearing, CharacteristicOrders};
-use crate::model::{BearingModel, FaultSpec, ModelParams, SampledBearings, STATE_LEN};
+use crate::model::{BearingModel, Fault, ModelParams, SampledBearings, STATE_LEN};
 use crate::solver::{integrate_sampled, steps_forced_by_pieces, Method, Stats};
 use crate::speed::SpeedProfile;
 
@@ -65,13 +65,11 @@ impl Simulation {
                 ),
             ));
         }
-        let fault = FaultSpec {
-            kind: spec.fault,
-            width_mm: Some(spec.fault_size_mm),
-            bearing: spec.fault_bearing,
-            centre_angle_deg: spec.fault_angle_deg,
+        // Checked against the bearing by `BearingModel::new`.
+        let mut fault = Fault::new(spec.fault, spec.fault_size_mm * 1e-3).on(spec.fault_bearing);
+        if let Some(angle_deg) = spec.fault_angle_deg {
+            fault = fault.at_angle(angle_deg.to_radians());
         }
-        .build()?;
         let speed = spec.speed.build(spec.duration_s)?;
         let orders = bearing.geometry.orders();
         let model = BearingModel::new(params, fault, spec.variant, speed)?;

@@ -51,8 +51,8 @@ pub fn perturbed(y: &[f64; 24], dx_m: f64, dv_m_per_s: f64) -> [f64; 24] {
     out
 }
 
-/// Fault width of Sec. 3.3's cases, L0 = 1 mm, m.
-pub const FAULT_WIDTH_M: f64 = 1e-3;
+/// Fault size of Sec. 3.3's cases, L0 = 1 mm, m.
+pub const FAULT_SIZE_M: f64 = 1e-3;
 
 /// The fault set-ups the per-sample tests cover: each kind on the right
 /// bearing (the one the cases analyse), an outer fault on the left, and a
@@ -65,12 +65,12 @@ pub const FAULT_SETUPS: [(FaultKind, Side); 5] = [
     (FaultKind::None, Side::Right),
 ];
 
-/// The paper's bearing under Eq. 25 as printed, with a [`FAULT_WIDTH_M`]
+/// The paper's bearing under Eq. 25 as printed, with a [`FAULT_SIZE_M`]
 /// fault of `kind` on `bearing` (none for [`FaultKind::None`]).
 pub fn eq25_model(variant: Variant, kind: FaultKind, bearing: Side) -> BearingModel {
     let mut fault = match kind {
         FaultKind::None => Fault::healthy(),
-        _ => Fault::new(kind, FAULT_WIDTH_M),
+        _ => Fault::new(kind, FAULT_SIZE_M),
     };
     fault.bearing = bearing;
     BearingModel::new(
