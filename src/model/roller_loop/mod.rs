@@ -37,7 +37,6 @@ pub(crate) use batch::{BatchForce, BatchLoad, BatchRace, BatchSide, BATCH};
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 mod batch;
-mod lanes;
 #[cfg(test)]
 mod tests;
 
@@ -227,7 +226,7 @@ impl RollerSet {
         match path {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
-            CodePath::Avx2(_) => lanes::forces(self, load),
+            CodePath::Avx2(_) => unsafe { avx2::forces_inline(self, load) },
             CodePath::Portable => self.forces_portable(load),
         }
     }
@@ -312,34 +311,6 @@ impl Pack {
     #[inline(always)]
     unsafe fn read(&mut self, k: usize) -> [f64; 3] {
         [0, 1, 2].map(|q| self.ptr(q, k).read())
-    }
-
-    /// Writes entry `k` of the three lists (deflection, cos, sin).
-    ///
-    /// # Safety
-    /// `k` < [`PACK_LEN`].
-    #[inline(always)]
-    pub unsafe fn put(&mut self, k: usize, v: [f64; 3]) {
-        // SAFETY: the caller's contract.
-        unsafe { self.write(k, v) }
-    }
-
-    /// Entries `j..j + E` of list `q`.
-    ///
-    /// # Safety
-    /// They must have been written (entries `len..len + LANES` are, by
-    /// [`Pack::zero_tail`]), and `j + E` ≤ [`PACK_LEN`].
-    #[inline(always)]
-    pub unsafe fn group<const E: usize>(&self, q: usize, j: usize) -> [f64; E] {
-        debug_assert!(j + E <= PACK_LEN);
-        // SAFETY: the caller's contract; f64 has no invalid bit patterns
-        // and the lists are f64-aligned.
-        unsafe {
-            (self.lists[q].as_ptr() as *const f64)
-                .add(j)
-                .cast::<[f64; E]>()
-                .read()
-        }
     }
 
     /// Zeros the [`LANES`] entries after the last one.
