@@ -8,6 +8,8 @@ use crate::speed::ShaftState;
 use super::super::contact::{bearing_forces, DepthRule};
 use super::{BearingModel, SampledBearings};
 use crate::model::{Side, STATE_LEN};
+#[cfg(target_arch = "x86_64")]
+use crate::solver::Avx2;
 use crate::solver::CodePath;
 
 impl OdeSystem<STATE_LEN> for BearingModel {
@@ -128,17 +130,21 @@ impl BearingModel {
         match self.rollers.path() {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
-            path @ CodePath::Avx2(_) => unsafe { self.on_avx2(path, call) },
+            CodePath::Avx2(cpu) => unsafe { self.on_avx2(cpu, call) },
             CodePath::Portable => self.run(CodePath::Portable, call),
         }
     }
 
+    /// `run` compiled for AVX2. The path is rebuilt from the token (a
+    /// zero-sized value), so that it is a constant here and the roller
+    /// loop's match on it folds away.
+    ///
     /// # Safety
-    /// The CPU must support AVX2 (`path` is its [`CodePath::Avx2`]).
+    /// The CPU must support AVX2 (`cpu` is the evidence).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn on_avx2(&self, path: CodePath, call: Call<'_>) {
-        self.run(path, call)
+    unsafe fn on_avx2(&self, cpu: Avx2, call: Call<'_>) {
+        self.run(CodePath::Avx2(cpu), call)
     }
 
     #[inline(always)]
