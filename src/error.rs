@@ -40,6 +40,9 @@ pub enum Error {
     /// A replication run.
     #[error(transparent)]
     Replication(#[from] crate::replication::ReplicationError),
+    /// A sweep: its file, its output directory, its merge or report.
+    #[error(transparent)]
+    Sweep(#[from] crate::sweep::SweepError),
     /// Arguments that contradict each other.
     #[error("{0}")]
     Usage(String),
@@ -57,6 +60,7 @@ impl Error {
             // (font, drawing, encoding, writing) failed while running.
             Error::Report(R::InvalidInput { .. }) => 2,
             Error::Report(_) => 1,
+            Error::Sweep(e) => e.exit_code(),
             _ => 2,
         }
     }

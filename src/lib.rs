@@ -13,6 +13,7 @@ pub mod signal;
 pub mod simulation;
 pub mod solver;
 pub mod speed;
+pub mod sweep;
 pub mod synth;
 pub mod tracker;
 

@@ -5,6 +5,7 @@ mod orders;
 mod replicate;
 mod simulate;
 mod speed;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -18,5 +19,6 @@ pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Replicate(args) => replicate::run(&args),
         Command::Speed(args) => speed::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     }
 }

@@ -1,0 +1,77 @@
+//! Errors of the sweep layer: what the user wrote (exit 2) or what failed
+//! while running (exit 1). A task's own failure is not an error here: it is
+//! recorded in `failed/` and the others go on.
+
+use std::path::PathBuf;
+
+/// Why a sweep could not be planned, run or merged.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The sweep file could not be read.
+    #[error("{path}: cannot read sweep file: {source}")]
+    Read {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Not valid TOML of the sweep shape (the message names line and key).
+    #[error("{path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    /// A value of the sweep file breaks a rule.
+    #[error("{path}: `{key}` {rule}")]
+    Invalid {
+        path: PathBuf,
+        key: String,
+        rule: String,
+    },
+    /// A command-line choice (`--shard`, `--task`, `--x`) the sweep refuses.
+    #[error("{flag} {value}: {rule}")]
+    Selection {
+        flag: &'static str,
+        value: String,
+        rule: String,
+    },
+    /// The output directory cannot hold this sweep (another sweep's
+    /// records, no sweep at all, a damaged marker).
+    #[error("{path}: {rule}")]
+    Directory { path: PathBuf, rule: String },
+    /// A file or directory operation failed while running.
+    #[error("{path}: cannot {action}: {source}")]
+    Io {
+        path: PathBuf,
+        action: &'static str,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Writing an output file failed.
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
+    /// Drawing the report.
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
+}
+
+impl SweepError {
+    /// 2 for bad input (nothing was written), 1 for a failure while running.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            SweepError::Io { .. } | SweepError::Write(_) => 1,
+            SweepError::Report(crate::report::ReportError::InvalidInput { .. }) => 2,
+            SweepError::Report(_) => 1,
+            _ => 2,
+        }
+    }
+
+    /// Shorthand for [`SweepError::Io`].
+    pub(crate) fn io(
+        path: impl Into<PathBuf>,
+        action: &'static str,
+    ) -> impl FnOnce(std::io::Error) -> Self {
+        let path = path.into();
+        move |source| SweepError::Io {
+            path,
+            action,
+            source,
+        }
+    }
+}

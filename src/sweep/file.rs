@@ -1,0 +1,172 @@
+//! The sweep file format and its loader.
+//!
+//! ```toml
+//! id = "fault-snr"                 # must equal the file name without .toml
+//! title = "Verdicts against noise"
+//!
+//! [simulation]                     # a case's [simulation] table, complete;
+//! bearing = "crh-axlebox"          # its seed is the sweep seed
+//! fault = "none"
+//! speed = { profile = "polynomial", coefficients_rpm = [500.0, 1500.0] }
+//! duration_s = 2.0
+//! fs_hz = 51200.0
+//! seed = 2024
+//!
+//! [axes]                           # each replaces its [simulation] field
+//! fault = ["none", "outer", "inner", "roller"]
+//! snr_db = [20.0, 10.0, 0.0, -10.0]
+//! replicates = 3
+//!
+//! [analysis]                       # optional: see `SweepAnalysis`
+//! orders = "true-speed"
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use crate::simulation::SimulationSpec;
+use crate::speed::SpeedSpec;
+
+use super::digest::sha256_hex;
+use super::{Axes, SweepAnalysis, SweepError, Task};
+
+/// First line of the text the fingerprint is the digest of.
+const FINGERPRINT_SCHEME: &str = "axlebox-sweep-v1";
+
+/// A sweep file.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    /// Identifier; must equal the file name without `.toml`.
+    pub id: String,
+    /// One-line title (shown in the report).
+    pub title: String,
+    /// What the reader should know.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub notes: Option<String>,
+    /// The base simulation, with the sweep seed.
+    pub simulation: SimulationSpec,
+    /// The axes (none: one task, the base simulation).
+    #[serde(default)]
+    pub axes: Axes,
+    /// What runs on each record.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub analysis: Option<SweepAnalysis>,
+}
+
+/// A checked sweep and its tasks in plan order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// The file as read.
+    pub file: SweepFile,
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// Directory a tabulated speed's relative path is read from (the sweep
+    /// file's); `None` for a sweep read back from an output directory,
+    /// which runs nothing.
+    pub source_dir: Option<PathBuf>,
+    /// SHA-256 of the sweep's id, base simulation, axes and analysis:
+    /// what an output directory's records must carry.
+    pub fingerprint: String,
+    /// The tasks.
+    pub tasks: Vec<Task>,
+}
+
+/// Reads, parses and checks a sweep file.
+pub fn load_sweep(path: &Path) -> Result<Sweep, SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let file: SweepFile = toml::from_str(&text).map_err(|e| SweepError::Parse {
+        path: path.to_path_buf(),
+        message: crate::toml_error_message(&text, &e),
+    })?;
+    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+    if file.id != stem {
+        return Err(SweepError::Invalid {
+            path: path.to_path_buf(),
+            key: "id".into(),
+            rule: format!("is `{}` but the file is `{stem}.toml`", file.id),
+        });
+    }
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    Sweep::new(file, path, Some(dir))
+}
+
+impl Sweep {
+    /// Checks `file` (read from `path`) and expands its tasks.
+    pub fn new(
+        file: SweepFile,
+        path: &Path,
+        source_dir: Option<PathBuf>,
+    ) -> Result<Self, SweepError> {
+        let invalid = |(key, rule): (String, String)| SweepError::Invalid {
+            path: path.to_path_buf(),
+            key,
+            rule,
+        };
+        let id_ok = !file.id.is_empty()
+            && file
+                .id
+                .bytes()
+                .all(|b| b.is_ascii_alphanumeric() || b"-_.".contains(&b));
+        if !id_ok {
+            return Err(invalid((
+                "id".into(),
+                format!(
+                    "is `{}`; use letters, digits, '-', '_' and '.' only",
+                    file.id
+                ),
+            )));
+        }
+        if let Some(analysis) = &file.analysis {
+            analysis.validate().map_err(invalid)?;
+        }
+        let tasks = file.axes.expand(&file.simulation).map_err(invalid)?;
+        let fingerprint = fingerprint(&file);
+        Ok(Self {
+            file,
+            path: path.to_path_buf(),
+            source_dir,
+            fingerprint,
+            tasks,
+        })
+    }
+
+    /// The simulation of `task` as it runs: a tabulated speed's relative
+    /// path is read from the sweep file's directory. (Records keep the
+    /// task's own spec, so that they do not depend on where the sweep was
+    /// run from.)
+    pub fn runnable_spec(&self, task: &Task) -> SimulationSpec {
+        let mut spec = task.spec.clone();
+        if let (SpeedSpec::Table { path }, Some(dir)) = (&mut spec.speed, &self.source_dir) {
+            if path.is_relative() {
+                *path = dir.join(&*path);
+            }
+        }
+        spec
+    }
+}
+
+/// The fingerprint of a sweep: id, base simulation, axes and analysis (not
+/// the title or notes, which change no record).
+fn fingerprint(file: &SweepFile) -> String {
+    #[derive(serde::Serialize)]
+    struct Identity<'a> {
+        id: &'a str,
+        simulation: &'a SimulationSpec,
+        axes: &'a Axes,
+        analysis: &'a Option<SweepAnalysis>,
+    }
+    let identity = Identity {
+        id: &file.id,
+        simulation: &file.simulation,
+        axes: &file.axes,
+        analysis: &file.analysis,
+    };
+    let json = serde_json::to_string(&identity).expect("plain data serialises");
+    sha256_hex(format!("{FINGERPRINT_SCHEME}\n{json}\n").as_bytes())
+}

@@ -1,0 +1,271 @@
+//! What the analysis of a record found, and running it.
+//!
+//! The analysis reads the record back from its WAV (float32, as a user
+//! would), so it judges the record that ships. A refusal of the analysis
+//! (no confident speed row, a band too quiet) is a result, kept in the
+//! record with its reason; only a record that cannot be read fails the
+//! task.
+
+use std::path::Path;
+
+use crate::diagnosis::FaultKind as Verdict;
+use crate::io::{read_recording, ChannelSelector, ReadOptions};
+use crate::model::{FaultKind, Variant};
+use crate::replication::scored_rel_rms;
+use crate::signal::analyze;
+use crate::simulation::{channel_index, Simulation};
+use crate::speed::SpeedProfile;
+use crate::tracker::{track, Family, SpeedTrack};
+
+use super::analysis::{KnownFault, OrdersRun, SweepAnalysis};
+use crate::case::AnalysedChannel;
+
+/// What the analysis of one record found.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AnalysisOutcome {
+    /// The order analysis, when it ran.
+    pub orders: Option<OrdersOutcome>,
+    /// The tracker, when it ran.
+    pub tracker: Option<TrackerOutcome>,
+}
+
+/// The order analysis of a record.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrdersOutcome {
+    /// The speed analysed under: `true` or `estimated`.
+    pub speed: String,
+    /// The verdict; `None` when the analysis refused (see `reason`).
+    pub verdict: Option<Verdict>,
+    /// The verdict is the record's label.
+    pub correct: bool,
+    /// The verdict's confidence, 0..1.
+    pub confidence: Option<f64>,
+    /// Why: the verdict's reason, or the refusal.
+    pub reason: String,
+    /// Demodulation band, Hz.
+    pub band_hz: Option<[f64; 2]>,
+    /// RMS of the band-passed signal, m/s².
+    pub band_rms_m_s2: Option<f64>,
+    /// The first harmonics of every fault family.
+    pub families: Vec<FamilyLines>,
+}
+
+/// The harmonics found for one fault family.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FamilyLines {
+    /// The family.
+    pub family: Verdict,
+    /// Its theoretical fundamental order.
+    pub theory_order: f64,
+    /// Orders found for k = 1, 2, 3.
+    pub found_orders: Vec<f64>,
+    /// Those lines over the local floor, dB.
+    pub snr_db: Vec<f64>,
+    /// Joint evidence of the family (−log10 false-alarm probability).
+    pub evidence: f64,
+}
+
+/// The tracker on a record, scored against the true speed.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrackerOutcome {
+    /// Fraction of rows the tracker vouches for.
+    pub confident_fraction: f64,
+    /// Relative RMS difference from the true speed over the scored span
+    /// (speed above 20 % of its top, 5 % cut at each end), as `replicate`
+    /// scores it; `None` when no row is confident or the tracker refused.
+    pub speed_rel_rms: Option<f64>,
+    /// The tracker's refusal, when it refused.
+    pub error: Option<String>,
+    /// Its warnings.
+    pub warnings: Vec<String>,
+}
+
+/// The verdict a perfect analysis gives a record of `fault`.
+pub fn label_verdict(fault: FaultKind) -> Verdict {
+    match fault {
+        FaultKind::None => Verdict::None,
+        FaultKind::Outer => Verdict::Outer,
+        FaultKind::Inner => Verdict::Inner,
+        FaultKind::Roller => Verdict::Roller,
+    }
+}
+
+/// The comb family a seeded fault shows under `variant`: a roller defect
+/// shows BSF under the paper's literal rule and 2×BSF with physical
+/// kinematics.
+fn comb_family(fault: FaultKind, variant: Variant) -> Option<Family> {
+    match (fault, variant) {
+        (FaultKind::None, _) => None,
+        (FaultKind::Outer, _) => Some(Family::Outer),
+        (FaultKind::Inner, _) => Some(Family::Inner),
+        (FaultKind::Roller, Variant::Paper) => Some(Family::RollerSpin),
+        (FaultKind::Roller, Variant::Consistent) => Some(Family::RollerBothRaces),
+    }
+}
+
+fn channel_name(c: AnalysedChannel) -> &'static str {
+    match c {
+        AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
+        AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
+        AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
+        AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
+    }
+}
+
+/// Analyses the record at `wav`, simulated by `sim`, as `spec` asks. The
+/// error is a one-line message (the record could not be read).
+pub fn analyse_record(
+    wav: &Path,
+    sim: &Simulation,
+    spec: &SweepAnalysis,
+) -> Result<AnalysisOutcome, String> {
+    let channel = channel_index(channel_name(spec.channel)).expect("a simulated channel");
+    let rec = read_recording(
+        wav,
+        &ReadOptions {
+            channel: Some(ChannelSelector::Index(channel)),
+            var: None,
+            fs_hz: None,
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    let run = sim.spec();
+    let orders = sim.orders();
+    let truth = sim.speed();
+    let mut estimate: Option<SpeedTrack> = None;
+    let tracker = spec.tracks().then(|| {
+        let known = match spec.known_fault {
+            KnownFault::Label => comb_family(run.fault, run.variant),
+            KnownFault::Unknown => None,
+        };
+        match track(
+            &rec.samples,
+            rec.fs_hz,
+            &orders,
+            &spec.tracker_options(known),
+        ) {
+            Ok(est) => {
+                let outcome = score_track(&est, truth, rec.samples.len() as f64 / rec.fs_hz);
+                estimate = Some(est);
+                outcome
+            }
+            Err(e) => TrackerOutcome {
+                confident_fraction: 0.0,
+                speed_rel_rms: None,
+                error: Some(e.to_string()),
+                warnings: Vec::new(),
+            },
+        }
+    });
+    let label = label_verdict(run.fault);
+    let orders_outcome = match spec.orders {
+        OrdersRun::Off => None,
+        OrdersRun::TrueSpeed => Some(order_analysis(
+            &rec.samples,
+            rec.fs_hz,
+            truth,
+            "true",
+            sim,
+            spec,
+            label,
+        )),
+        OrdersRun::EstimatedSpeed => Some(match estimate.as_ref().map(|e| e.require_confident()) {
+            Some(Ok(est)) => {
+                let profile = est.to_profile();
+                order_analysis(
+                    &rec.samples,
+                    rec.fs_hz,
+                    &profile,
+                    "estimated",
+                    sim,
+                    spec,
+                    label,
+                )
+            }
+            Some(Err(e)) => refused("estimated", e.to_string(), label),
+            None => refused(
+                "estimated",
+                tracker
+                    .as_ref()
+                    .and_then(|t| t.error.clone())
+                    .unwrap_or_else(|| "the tracker did not run".into()),
+                label,
+            ),
+        }),
+    };
+    Ok(AnalysisOutcome {
+        orders: orders_outcome,
+        tracker,
+    })
+}
+
+fn score_track(est: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) -> TrackerOutcome {
+    let confident = est.require_confident().is_ok();
+    let speed_rel_rms = confident.then(|| {
+        let true_rpm: Vec<f64> = est.time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
+        scored_rel_rms(&est.time_s, &est.speed_rpm, &true_rpm, duration_s)
+    });
+    TrackerOutcome {
+        confident_fraction: est.confident_fraction(),
+        speed_rel_rms: speed_rel_rms.filter(|v| v.is_finite()),
+        error: None,
+        warnings: est.warnings.clone(),
+    }
+}
+
+fn order_analysis(
+    samples: &[f64],
+    fs_hz: f64,
+    profile: &SpeedProfile,
+    speed: &str,
+    sim: &Simulation,
+    spec: &SweepAnalysis,
+    label: Verdict,
+) -> OrdersOutcome {
+    match analyze(
+        samples,
+        fs_hz,
+        profile,
+        &sim.orders(),
+        &spec.order_options(),
+    ) {
+        Ok(a) => OrdersOutcome {
+            speed: speed.into(),
+            verdict: Some(a.diagnosis.kind),
+            correct: a.diagnosis.kind == label,
+            confidence: Some(a.diagnosis.confidence),
+            reason: a.diagnosis.reason.clone(),
+            band_hz: Some([a.band_hz.0, a.band_hz.1]),
+            band_rms_m_s2: Some(a.evidence.band_rms),
+            families: a
+                .faults
+                .iter()
+                .map(|f| FamilyLines {
+                    family: f.kind,
+                    theory_order: f.theory_order,
+                    found_orders: f.harmonics.iter().map(|h| h.found_order).collect(),
+                    snr_db: f.harmonics.iter().map(|h| h.snr_db).collect(),
+                    evidence: f.evidence,
+                })
+                .collect(),
+        },
+        Err(e) => refused(speed, e.to_string(), label),
+    }
+}
+
+fn refused(speed: &str, reason: String, _label: Verdict) -> OrdersOutcome {
+    OrdersOutcome {
+        speed: speed.into(),
+        verdict: None,
+        correct: false,
+        confidence: None,
+        reason,
+        band_hz: None,
+        band_rms_m_s2: None,
+        families: Vec::new(),
+    }
+}
