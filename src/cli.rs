@@ -340,6 +340,9 @@ pub enum SweepCommand {
     Status(SweepStatusArgs),
     /// Write DIR/manifest.csv (one row per record) and DIR/timings.csv.
     Merge(SweepMergeArgs),
+    /// An HTML page of the analysis: verdict confusion matrix, verdict
+    /// accuracy and speed error over two axes.
+    Report(SweepReportArgs),
 }
 
 /// `axlebox sweep plan`
@@ -399,4 +402,20 @@ pub struct SweepMergeArgs {
     /// Hash every WAV against its JSON before listing it.
     #[arg(long)]
     pub verify: bool,
+}
+
+/// `axlebox sweep report`
+#[derive(Debug, Args)]
+pub struct SweepReportArgs {
+    /// Output directory of `sweep run` (with [analysis]).
+    pub dir: PathBuf,
+    /// Axis across the maps [default: the first axis with several values].
+    #[arg(long)]
+    pub x: Option<String>,
+    /// Axis up the maps [default: the next axis with several values].
+    #[arg(long)]
+    pub y: Option<String>,
+    /// The page [default: DIR/report.html].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }

@@ -7,12 +7,13 @@ use std::process::ExitCode;
 use serde_json::json;
 
 use axlebox::sweep::{
-    estimate_sweep, load_sweep, merge, run_sweep, scan, shard_of, Depth, Estimate, Layout,
-    Progress, RunOptions, RunSummary, Selection, Status, Sweep, TaskState,
+    choose_axes, load_sweep, merge, run_sweep, scan, write_report, Depth, Layout, Progress,
+    RunOptions, RunSummary, Selection, Status, Sweep, TaskState,
 };
 
 use crate::cli::{
-    SweepArgs, SweepCommand, SweepMergeArgs, SweepPlanArgs, SweepRunArgs, SweepStatusArgs,
+    SweepArgs, SweepCommand, SweepMergeArgs, SweepPlanArgs, SweepReportArgs, SweepRunArgs,
+    SweepStatusArgs,
 };
 
 pub fn run(args: &SweepArgs) -> Result<ExitCode, axlebox::Error> {
@@ -21,6 +22,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode, axlebox::Error> {
         SweepCommand::Run(a) => run_share(a),
         SweepCommand::Status(a) => status(a),
         SweepCommand::Merge(a) => merge_dir(a),
+        SweepCommand::Report(a) => report(a),
     }
 }
 
@@ -32,6 +34,15 @@ fn emit(text: &str) -> Result<(), axlebox::Error> {
             format!("cannot write to standard output: {e}"),
         )),
         _ => Ok(()),
+    }
+}
+
+/// `1 task`, `3 tasks`.
+fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
     }
 }
 
@@ -69,69 +80,19 @@ fn shape(sweep: &Sweep) -> String {
 
 fn plan(args: &SweepPlanArgs) -> Result<ExitCode, axlebox::Error> {
     let sweep = load_sweep(&args.file)?;
-    let estimates = estimate_sweep(&sweep);
-    let runs = |e: &Estimate| match e {
-        Estimate::Runs(t) => Some(*t),
-        Estimate::Refused(_) => None,
-    };
-    let sum = |f: fn(&axlebox::sweep::TaskEstimate) -> f64| -> f64 {
-        estimates.iter().filter_map(runs).map(|t| f(&t)).sum()
-    };
-    let cpu_s = sum(|t| t.cpu_s);
-    let bytes = sum(|t| t.bytes as f64);
-    let refused = estimates.iter().filter(|e| runs(e).is_none()).count();
-    let shard_cpu: Option<Vec<f64>> = args.shards.map(|n| {
-        let mut per = vec![0.0; n];
-        for (task, e) in sweep.tasks.iter().zip(&estimates) {
-            per[shard_of(task.index, n) - 1] += runs(e).map_or(0.0, |t| t.cpu_s);
-        }
-        per
-    });
-    let axes = sweep.file.axes.varied();
-    let mut out = String::new();
+    let p = axlebox::sweep::plan(&sweep, args.shards);
     if args.json {
-        let list: Vec<_> = sweep
-            .tasks
-            .iter()
-            .zip(&estimates)
-            .map(|(t, e)| {
-                json!({
-                    "index": t.index,
-                    "id": t.id,
-                    "shard": args.shards.map(|n| shard_of(t.index, n)),
-                    "parameters": t.params,
-                    "estimate": runs(e),
-                    "refused": match e { Estimate::Refused(m) => Some(m), _ => None },
-                })
-            })
-            .collect();
-        let doc = json!({
-            "sweep": { "id": sweep.file.id, "title": sweep.file.title, "fingerprint": sweep.fingerprint },
-            "tasks": sweep.tasks.len(),
-            "refused": refused,
-            "estimate": {
-                "cpu_s": cpu_s,
-                "simulation_cpu_s": sum(|t| t.simulation_cpu_s),
-                "checksum_cpu_s": sum(|t| t.checksum_cpu_s),
-                "analysis_cpu_s": sum(|t| t.analysis_cpu_s),
-                "bytes": bytes,
-            },
-            "shards": shard_cpu.as_ref().map(|per| json!({
-                "count": per.len(),
-                "cpu_s": per,
-                "cpu_s_max": per.iter().copied().fold(0.0, f64::max),
-            })),
-            "task_list": list,
-        });
-        emit(&(serde_json::to_string_pretty(&doc).expect("plain data") + "\n"))?;
-        return Ok(ExitCode::SUCCESS);
+        return emit(&(serde_json::to_string_pretty(&p).expect("plain data") + "\n"))
+            .map(|()| ExitCode::SUCCESS);
     }
     let spec = &sweep.file.simulation;
+    let e = &p.estimate;
+    let mut out = String::new();
     let _ = writeln!(out, "sweep {}: {}", sweep.file.id, sweep.file.title);
     let _ = writeln!(
         out,
-        "{} tasks ({}), {} s records at {} Hz",
-        sweep.tasks.len(),
+        "{} ({}), {} s records at {} Hz",
+        count(p.tasks, "task"),
         shape(&sweep),
         spec.duration_s,
         spec.fs_hz
@@ -139,49 +100,48 @@ fn plan(args: &SweepPlanArgs) -> Result<ExitCode, axlebox::Error> {
     let _ = writeln!(
         out,
         "estimated CPU {} (simulation {}, checksums {}, analysis {}); disk {}",
-        duration(cpu_s),
-        duration(sum(|t| t.simulation_cpu_s)),
-        duration(sum(|t| t.checksum_cpu_s)),
-        duration(sum(|t| t.analysis_cpu_s)),
-        megabytes(bytes)
+        duration(e.cpu_s),
+        duration(e.simulation_cpu_s),
+        duration(e.checksum_cpu_s),
+        duration(e.analysis_cpu_s),
+        megabytes(e.bytes)
     );
-    if let Some(per) = &shard_cpu {
-        let (k, max) = per
-            .iter()
-            .enumerate()
-            .fold((0, 0.0), |m, (i, &c)| if c > m.1 { (i, c) } else { m });
+    if let Some(s) = &p.shards {
         let _ = writeln!(
             out,
-            "{} shards: at most {} tasks and {} of CPU each (shard {})",
-            per.len(),
-            sweep.tasks.len().div_ceil(per.len()),
-            duration(max),
-            k + 1
+            "{} shards: at most {} and {} of CPU each (shard {})",
+            s.count,
+            count(s.tasks_max, "task"),
+            duration(s.cpu_s_max),
+            s.slowest
         );
     }
-    if refused > 0 {
+    if p.refused > 0 {
         let _ = writeln!(
             out,
-            "{refused} tasks the simulator refuses (they will land in failed/):"
+            "{} the simulator refuses (they will land in failed/):",
+            count(p.refused, "task")
         );
     }
+    let axes = sweep.file.axes.varied();
     let mut header = format!("{:>6}  {:<16}", "index", "id");
     for a in &axes {
         header.push_str(&format!("  {:>12}", a.name()));
     }
     let _ = writeln!(out, "{header}  {:>8}  {:>8}", "cpu_s", "MB");
-    for (t, e) in sweep.tasks.iter().zip(&estimates) {
+    for t in &p.task_list {
         let mut line = format!("{:>6}  {:<16}", t.index, t.id);
         for a in &axes {
-            line.push_str(&format!("  {:>12}", a.label(&t.params)));
+            line.push_str(&format!("  {:>12}", a.label(&t.parameters)));
         }
-        match e {
-            Estimate::Runs(c) => line.push_str(&format!(
+        match (&t.estimate, &t.refused) {
+            (Some(c), _) => line.push_str(&format!(
                 "  {:>8.2}  {:>8.2}",
                 c.cpu_s,
                 c.bytes as f64 / 1e6
             )),
-            Estimate::Refused(m) => line.push_str(&format!("  refused: {m}")),
+            (None, Some(m)) => line.push_str(&format!("  refused: {m}")),
+            (None, None) => {}
         }
         let _ = writeln!(out, "{line}");
     }
@@ -221,8 +181,12 @@ fn run_share(args: &SweepRunArgs) -> Result<ExitCode, axlebox::Error> {
     }
     if !summary.complete() {
         eprintln!(
-            "axlebox sweep: {} tasks were running in another process; rerun to finish them",
-            summary.busy
+            "axlebox sweep: {} running in another process; rerun to finish them",
+            if summary.busy == 1 {
+                "1 task was".to_string()
+            } else {
+                format!("{} tasks were", summary.busy)
+            }
         );
         return Ok(ExitCode::from(1));
     }
@@ -235,16 +199,19 @@ fn run_line(sweep: &Sweep, selection: &Selection, s: &RunSummary) -> String {
         |r| format!("{r:.0} records per CPU-hour"),
     );
     let mut line = format!(
-        "sweep {} {}: {} tasks: {} written, {} verified and skipped, {} failed",
+        "sweep {} {}: {}: {} written, {} verified and skipped, {} failed",
         sweep.file.id,
         selection.label(),
-        s.selected,
+        count(s.selected, "task"),
         s.written,
         s.verified,
         s.failures.len()
     );
     if s.replaced > 0 {
-        line.push_str(&format!(" ({} damaged records redone)", s.replaced));
+        line.push_str(&format!(
+            " ({} redone)",
+            count(s.replaced, "damaged record")
+        ));
     }
     if s.busy > 0 {
         line.push_str(&format!(", {} left to another process", s.busy));
@@ -268,9 +235,9 @@ fn depth(verify: bool) -> Depth {
 
 fn counts_line(sweep: &Sweep, st: &Status) -> String {
     let mut line = format!(
-        "sweep {}: {} tasks: {} done, {} missing, {} failed",
+        "sweep {}: {}: {} done, {} missing, {} failed",
         sweep.file.id,
-        st.states.len(),
+        count(st.states.len(), "task"),
         st.done(),
         st.missing(),
         st.failed()
@@ -362,4 +329,23 @@ fn merge_dir(args: &SweepMergeArgs) -> Result<ExitCode, axlebox::Error> {
     } else {
         ExitCode::from(1)
     })
+}
+
+fn report(args: &SweepReportArgs) -> Result<ExitCode, axlebox::Error> {
+    let (layout, sweep) = Layout::open(&args.dir)?;
+    let axes = choose_axes(&sweep, args.x.as_deref(), args.y.as_deref())?;
+    let st = scan(&layout, &sweep, Depth::Size)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| layout.root().join("report.html"));
+    write_report(&sweep, &st, axes, &out)?;
+    println!(
+        "{}; wrote {} ({} × {})",
+        counts_line(&sweep, &st),
+        out.display(),
+        axes.y.name(),
+        axes.x.name()
+    );
+    Ok(ExitCode::SUCCESS)
 }
