@@ -6,6 +6,12 @@ mod sweep_common;
 
 use sweep_common::*;
 
+/// The cost model's attempt count was fitted within 10 % of every
+/// calibration run (docs/sweeps.md); these records are none of them.
+const ATTEMPT_MODEL_TOLERANCE: f64 = 0.15;
+/// Disk: the WAV's size is exact, the JSON's (~1 % of it here) modelled.
+const DISK_MODEL_TOLERANCE: f64 = 0.02;
+
 #[test]
 fn records_and_manifest_are_the_same_bytes_whatever_the_shard_layout() {
     let dir = tempfile::tempdir().unwrap();
@@ -82,6 +88,28 @@ fn plan_lists_the_ids_run_writes_and_the_manifest_names_their_checksums() {
         .collect();
     let (code, err) = run(&file, &out, &["--jobs", "2"]);
     assert_eq!(code, 0, "{err}");
+    // The cost model's step attempts and bytes against the run's own
+    // (deterministic) counts: within the model's measured spread.
+    for t in plan["task_list"].as_array().unwrap() {
+        let id = t["id"].as_str().unwrap();
+        let log: serde_json::Value = serde_json::from_slice(
+            &std::fs::read(out.join("logs").join(format!("{id}.json"))).unwrap(),
+        )
+        .unwrap();
+        let attempts =
+            log["solver_steps"].as_f64().unwrap() + log["solver_rejected"].as_f64().unwrap();
+        let modelled = t["estimate"]["step_attempts"].as_f64().unwrap();
+        assert!(
+            (modelled / attempts - 1.0).abs() < ATTEMPT_MODEL_TOLERANCE,
+            "{id}: {modelled} modelled, {attempts} taken"
+        );
+        let bytes = log["bytes"].as_f64().unwrap();
+        let modelled = t["estimate"]["bytes"].as_f64().unwrap();
+        assert!(
+            (modelled / bytes - 1.0).abs() < DISK_MODEL_TOLERANCE,
+            "{id}: {modelled} B, {bytes} B"
+        );
+    }
     let manifest = String::from_utf8(merged_manifest(&out)).unwrap();
     let mut lines = manifest.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
