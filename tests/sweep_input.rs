@@ -36,6 +36,11 @@ fn bad_sweep_files_and_choices_are_refused_before_anything_is_written() {
             "unknown field `noise_db`",
         ),
         (
+            "not-finite",
+            SMALL.replace("snr_db = [10.0, 0.0]", "snr_db = [10.0, nan]"),
+            "`axes.snr_db[1]` is NaN; every number of a sweep file must be finite",
+        ),
+        (
             "unknown-sim-key",
             SMALL.replace("seed = 5", "seed = 5\nsead = 6"),
             "unknown field `sead`",

@@ -81,6 +81,19 @@ pub fn load_sweep(path: &Path) -> Result<Sweep, SweepError> {
         path: path.to_path_buf(),
         message: crate::toml_error_message(&text, &e),
     })?;
+    // A NaN or an infinity can never run, and would not survive the JSON
+    // the output directory keeps the sweep in.
+    if let Some((key, v)) = text
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|t| non_finite(&toml::Value::Table(t), String::new()))
+    {
+        return Err(SweepError::Invalid {
+            path: path.to_path_buf(),
+            key,
+            rule: format!("is {v}; every number of a sweep file must be finite"),
+        });
+    }
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
     if file.id != stem {
         return Err(SweepError::Invalid {
@@ -94,6 +107,27 @@ pub fn load_sweep(path: &Path) -> Result<Sweep, SweepError> {
         _ => PathBuf::from("."),
     };
     Sweep::new(file, path, Some(dir))
+}
+
+/// The first NaN or infinite number under `value` and its key path
+/// (`axes.snr_db[1]`).
+fn non_finite(value: &toml::Value, path: String) -> Option<(String, f64)> {
+    match value {
+        toml::Value::Float(v) if !v.is_finite() => Some((path, *v)),
+        toml::Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| non_finite(v, format!("{path}[{i}]"))),
+        toml::Value::Table(table) => table.iter().find_map(|(k, v)| {
+            let key = if path.is_empty() {
+                k.clone()
+            } else {
+                format!("{path}.{k}")
+            };
+            non_finite(v, key)
+        }),
+        _ => None,
+    }
 }
 
 impl Sweep {

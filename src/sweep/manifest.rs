@@ -79,7 +79,7 @@ pub fn manifest_row(doc: &RecordDoc) -> Vec<String> {
     let found = |k: usize| {
         orders
             .and_then(|o| o.families.iter().find(|f| f.family == doc.labels.verdict))
-            .and_then(|f| f.found_orders.get(k).copied())
+            .and_then(|f| f.found_orders.get(k).copied().flatten())
     };
     vec![
         doc.task_index.to_string(),

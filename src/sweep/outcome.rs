@@ -60,10 +60,10 @@ pub struct FamilyLines {
     pub family: Verdict,
     /// Its theoretical fundamental order.
     pub theory_order: f64,
-    /// Orders found for k = 1, 2, 3.
-    pub found_orders: Vec<f64>,
-    /// Those lines over the local floor, dB.
-    pub snr_db: Vec<f64>,
+    /// Orders found for k = 1, 2, 3 (`None` where no finite peak was).
+    pub found_orders: Vec<Option<f64>>,
+    /// Those lines over the local floor, dB (`None` where not finite).
+    pub snr_db: Vec<Option<f64>>,
     /// Joint evidence of the family (−log10 false-alarm probability).
     pub evidence: f64,
 }
@@ -203,6 +203,11 @@ pub fn analyse_record(
     })
 }
 
+/// `v` when finite: JSON has no NaN or infinity.
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
 fn score_track(est: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) -> TrackerOutcome {
     let confident = est.require_confident().is_ok();
     let speed_rel_rms = confident.then(|| {
@@ -237,18 +242,18 @@ fn order_analysis(
             speed: speed.into(),
             verdict: Some(a.diagnosis.kind),
             correct: a.diagnosis.kind == label,
-            confidence: Some(a.diagnosis.confidence),
+            confidence: finite(a.diagnosis.confidence),
             reason: a.diagnosis.reason.clone(),
             band_hz: Some([a.band_hz.0, a.band_hz.1]),
-            band_rms_m_s2: Some(a.evidence.band_rms),
+            band_rms_m_s2: finite(a.evidence.band_rms),
             families: a
                 .faults
                 .iter()
                 .map(|f| FamilyLines {
                     family: f.kind,
                     theory_order: f.theory_order,
-                    found_orders: f.harmonics.iter().map(|h| h.found_order).collect(),
-                    snr_db: f.harmonics.iter().map(|h| h.snr_db).collect(),
+                    found_orders: f.harmonics.iter().map(|h| finite(h.found_order)).collect(),
+                    snr_db: f.harmonics.iter().map(|h| finite(h.snr_db)).collect(),
                     evidence: f.evidence,
                 })
                 .collect(),

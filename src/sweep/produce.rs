@@ -82,6 +82,13 @@ pub(super) fn produce(
     let doc = record_doc(sweep, task, &sim, &summary, sha256, wav_bytes, analysis);
     let json = work.join(format!("{}.json", task.id));
     write_json(&json, &doc).map_err(|e| ("record", e.to_string()))?;
+    // A record is published only if it will verify: a value JSON cannot
+    // hold (a NaN written as null) would make it unreadable, and the task
+    // would be redone on every run.
+    std::fs::read_to_string(&json)
+        .map_err(|e| e.to_string())
+        .and_then(|text| serde_json::from_str::<RecordDoc>(&text).map_err(|e| e.to_string()))
+        .map_err(|e| ("record", format!("its JSON does not read back: {e}")))?;
     let json_bytes = std::fs::metadata(&json).map_or(0, |m| m.len());
     publish(&wav, &layout.record_wav(&task.id))
         .and_then(|()| publish(&json, &layout.record_json(&task.id)))
