@@ -107,7 +107,7 @@ pub fn manifest_row(doc: &RecordDoc) -> Vec<String> {
         num(found(0)),
         num(found(1)),
         num(found(2)),
-        orders.map_or_else(String::new, |o| o.speed.clone()),
+        orders.map_or_else(String::new, |o| o.speed.name().to_string()),
         num(tracker.map(|t| t.confident_fraction)),
         num(tracker.and_then(|t| t.speed_rel_rms)),
         tracker.and_then(|t| t.error.clone()).unwrap_or_default(),

@@ -44,7 +44,7 @@ pub use error::SweepError;
 pub use file::{load_sweep, Sweep, SweepFile};
 pub use layout::Layout;
 pub use manifest::{manifest_row, merge, verdict_text, MANIFEST_COLUMNS, TIMING_COLUMNS};
-pub use outcome::{AnalysisOutcome, FamilyLines, OrdersOutcome, TrackerOutcome};
+pub use outcome::{AnalysisOutcome, FamilyLines, OrdersOutcome, SpeedUsed, TrackerOutcome};
 pub use plan::{plan, Plan, PlannedSweep, PlannedTask, ShardPlan, Totals};
 pub use record::{Depth, FailureDoc, Labels, RecordDoc, RecordFile, SweepStamp};
 pub use report::{choose_axes, write_report, MapAxes};

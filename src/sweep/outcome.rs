@@ -34,8 +34,8 @@ pub struct AnalysisOutcome {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OrdersOutcome {
-    /// The speed analysed under: `true` or `estimated`.
-    pub speed: String,
+    /// The speed analysed under.
+    pub speed: SpeedUsed,
     /// The verdict; `None` when the analysis refused (see `reason`).
     pub verdict: Option<Verdict>,
     /// The verdict is the record's label.
@@ -50,6 +50,26 @@ pub struct OrdersOutcome {
     pub band_rms_m_s2: Option<f64>,
     /// The first harmonics of every fault family.
     pub families: Vec<FamilyLines>,
+}
+
+/// The speed an order analysis ran under.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpeedUsed {
+    /// The simulated speed.
+    True,
+    /// The tracker's estimate.
+    Estimated,
+}
+
+impl SpeedUsed {
+    /// The name, as in JSON and the manifest.
+    pub fn name(self) -> &'static str {
+        match self {
+            SpeedUsed::True => "true",
+            SpeedUsed::Estimated => "estimated",
+        }
+    }
 }
 
 /// The harmonics found for one fault family.
@@ -161,39 +181,25 @@ pub fn analyse_record(
             },
         }
     });
-    let label = label_verdict(run.fault);
+    let input = Input {
+        samples: &rec.samples,
+        fs_hz: rec.fs_hz,
+        sim,
+        spec,
+        label: label_verdict(run.fault),
+    };
     let orders_outcome = match spec.orders {
         OrdersRun::Off => None,
-        OrdersRun::TrueSpeed => Some(order_analysis(
-            &rec.samples,
-            rec.fs_hz,
-            truth,
-            "true",
-            sim,
-            spec,
-            label,
-        )),
+        OrdersRun::TrueSpeed => Some(input.orders(truth, SpeedUsed::True)),
         OrdersRun::EstimatedSpeed => Some(match estimate.as_ref().map(|e| e.require_confident()) {
-            Some(Ok(est)) => {
-                let profile = est.to_profile();
-                order_analysis(
-                    &rec.samples,
-                    rec.fs_hz,
-                    &profile,
-                    "estimated",
-                    sim,
-                    spec,
-                    label,
-                )
-            }
-            Some(Err(e)) => refused("estimated", e.to_string(), label),
+            Some(Ok(est)) => input.orders(&est.to_profile(), SpeedUsed::Estimated),
+            Some(Err(e)) => refused(SpeedUsed::Estimated, e.to_string()),
             None => refused(
-                "estimated",
+                SpeedUsed::Estimated,
                 tracker
                     .as_ref()
                     .and_then(|t| t.error.clone())
                     .unwrap_or_else(|| "the tracker did not run".into()),
-                label,
             ),
         }),
     };
@@ -222,49 +228,48 @@ fn score_track(est: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) -> Track
     }
 }
 
-fn order_analysis(
-    samples: &[f64],
+/// What the order analysis of a record works on.
+struct Input<'a> {
+    samples: &'a [f64],
     fs_hz: f64,
-    profile: &SpeedProfile,
-    speed: &str,
-    sim: &Simulation,
-    spec: &SweepAnalysis,
+    sim: &'a Simulation,
+    spec: &'a SweepAnalysis,
     label: Verdict,
-) -> OrdersOutcome {
-    match analyze(
-        samples,
-        fs_hz,
-        profile,
-        &sim.orders(),
-        &spec.order_options(),
-    ) {
-        Ok(a) => OrdersOutcome {
-            speed: speed.into(),
-            verdict: Some(a.diagnosis.kind),
-            correct: a.diagnosis.kind == label,
-            confidence: finite(a.diagnosis.confidence),
-            reason: a.diagnosis.reason.clone(),
-            band_hz: Some([a.band_hz.0, a.band_hz.1]),
-            band_rms_m_s2: finite(a.evidence.band_rms),
-            families: a
-                .faults
-                .iter()
-                .map(|f| FamilyLines {
-                    family: f.kind,
-                    theory_order: f.theory_order,
-                    found_orders: f.harmonics.iter().map(|h| finite(h.found_order)).collect(),
-                    snr_db: f.harmonics.iter().map(|h| finite(h.snr_db)).collect(),
-                    evidence: f.evidence,
-                })
-                .collect(),
-        },
-        Err(e) => refused(speed, e.to_string(), label),
+}
+
+impl Input<'_> {
+    /// The order analysis under `profile`; a refusal is an outcome too.
+    fn orders(&self, profile: &SpeedProfile, speed: SpeedUsed) -> OrdersOutcome {
+        let opts = self.spec.order_options();
+        match analyze(self.samples, self.fs_hz, profile, &self.sim.orders(), &opts) {
+            Ok(a) => OrdersOutcome {
+                speed,
+                verdict: Some(a.diagnosis.kind),
+                correct: a.diagnosis.kind == self.label,
+                confidence: finite(a.diagnosis.confidence),
+                reason: a.diagnosis.reason.clone(),
+                band_hz: Some([a.band_hz.0, a.band_hz.1]),
+                band_rms_m_s2: finite(a.evidence.band_rms),
+                families: a
+                    .faults
+                    .iter()
+                    .map(|f| FamilyLines {
+                        family: f.kind,
+                        theory_order: f.theory_order,
+                        found_orders: f.harmonics.iter().map(|h| finite(h.found_order)).collect(),
+                        snr_db: f.harmonics.iter().map(|h| finite(h.snr_db)).collect(),
+                        evidence: f.evidence,
+                    })
+                    .collect(),
+            },
+            Err(e) => refused(speed, e.to_string()),
+        }
     }
 }
 
-fn refused(speed: &str, reason: String, _label: Verdict) -> OrdersOutcome {
+fn refused(speed: SpeedUsed, reason: String) -> OrdersOutcome {
     OrdersOutcome {
-        speed: speed.into(),
+        speed,
         verdict: None,
         correct: false,
         confidence: None,

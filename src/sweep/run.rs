@@ -153,24 +153,22 @@ pub fn run_sweep(
     let next = AtomicUsize::new(0);
     let outcomes: Vec<Mutex<Option<Outcome>>> = selected.iter().map(|_| Mutex::new(None)).collect();
     pool.install(|| {
-        rayon::broadcast(|_| {
-            while let Some(&task) = selected.get(next.fetch_add(1, Ordering::Relaxed)) {
-                let outcome = run_task(&ctx, task);
-                if let Outcome::Failed(f) = &outcome {
-                    bar.suspend(|| {
-                        eprintln!(
-                            "axlebox sweep: task {} ({}) failed: {}",
-                            f.index, f.id, f.error
-                        )
-                    });
-                }
-                let slot = selected
-                    .iter()
-                    .position(|t| t.index == task.index)
-                    .expect("selected");
-                *outcomes[slot].lock().unwrap_or_else(|e| e.into_inner()) = Some(outcome);
-                bar.inc(1);
+        rayon::broadcast(|_| loop {
+            let slot = next.fetch_add(1, Ordering::Relaxed);
+            let Some(&task) = selected.get(slot) else {
+                break;
+            };
+            let outcome = run_task(&ctx, task);
+            if let Outcome::Failed(f) = &outcome {
+                bar.suspend(|| {
+                    eprintln!(
+                        "axlebox sweep: task {} ({}) failed: {}",
+                        f.index, f.id, f.error
+                    )
+                });
             }
+            *outcomes[slot].lock().unwrap_or_else(|e| e.into_inner()) = Some(outcome);
+            bar.inc(1);
         })
     });
     bar.finish_and_clear();
