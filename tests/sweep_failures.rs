@@ -90,6 +90,16 @@ fn a_refused_task_is_recorded_and_the_others_complete() {
     let manifest = std::fs::read_to_string(out.join("manifest.csv")).unwrap();
     assert_eq!(manifest.lines().count(), 3, "{manifest}");
 
+    // With no [analysis] there is nothing to map.
+    let report = axlebox()
+        .args(["sweep", "report"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(report.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&report.stderr);
+    assert!(err.contains("its sweep has no [analysis]"), "{err}");
+
     // The failure stays a failure on a rerun; the records stay as they are.
     let records = files(&out.join("records"));
     let (code, err) = run(&file, &out, &[]);

@@ -166,3 +166,21 @@ fn axes_parse_by_every_name_they_go_by() {
         assert_eq!(Axis::parse(a.name()), Some(a));
     }
 }
+
+#[test]
+fn the_maps_default_to_the_last_two_varied_axes_and_refuse_one_axis_twice() {
+    let s = sweep("[axes]\nfault = [\"none\", \"outer\"]\nsnr_db = [10.0, 0.0]\nreplicates = 3\n")
+        .unwrap();
+    let axes = choose_axes(&s, None, None).unwrap();
+    assert_eq!((axes.x, axes.y), (Axis::Snr, Axis::Fault));
+    let axes = choose_axes(&s, Some("replicates"), None).unwrap();
+    assert_eq!((axes.x, axes.y), (Axis::Replicate, Axis::Fault));
+    let err = choose_axes(&s, Some("snr_db"), Some("snr_db")).unwrap_err();
+    assert!(err.to_string().starts_with("--y snr_db: "), "{err}");
+    let err = choose_axes(&s, Some("rpm"), None).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("not an axis; the axes are bearing"),
+        "{err}"
+    );
+}
