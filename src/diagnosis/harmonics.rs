@@ -135,7 +135,7 @@ pub fn find_harmonics(
     let mut anchor: Option<(usize, f64, f64)> = None; // (k, order, evidence)
     for k in 1..=main_k {
         let expected = k as f64 * theory_order;
-        let h = measure(spectrum, k, expected, expected, slip_half(expected), opts);
+        let (h, _) = measure(spectrum, k, expected, expected, slip_half(expected), opts);
         if h.significant
             && h.explained_by.is_none()
             && anchor.is_none_or(|(_, _, e)| h.evidence > e)
@@ -150,18 +150,12 @@ pub fn find_harmonics(
             Some((ka, fa, _)) if k != ka => {
                 let centre = k as f64 * fa / ka as f64;
                 let half = opts.min_search_bins * res;
-                harmonics[k - 1] = Some(measure(spectrum, k, expected, centre, half, opts));
+                harmonics[k - 1] = Some(measure(spectrum, k, expected, centre, half, opts).0);
             }
             Some(_) => {}
             None if k > main_k => {
-                harmonics[k - 1] = Some(measure(
-                    spectrum,
-                    k,
-                    expected,
-                    expected,
-                    slip_half(expected),
-                    opts,
-                ));
+                harmonics[k - 1] =
+                    Some(measure(spectrum, k, expected, expected, slip_half(expected), opts).0);
             }
             None => {}
         }
@@ -176,16 +170,33 @@ pub fn find_harmonics(
     finding
 }
 
+/// What a search window held besides its largest peak.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Window {
+    /// Independent bins in the window (its bins over Hann's ENBW, at
+    /// least 1): the n of the false-alarm probability n·2^(−r²).
+    pub independent_bins: f64,
+    /// The window holds an interior local maximum (else its largest bin
+    /// is a neighbour's flank, not a line).
+    pub has_peak: bool,
+}
+
+/// Peak-over-floor ratio r at which n independent bins give the
+/// false-alarm probability `alpha`: n·2^(−r²) = alpha.
+pub(super) fn threshold_ratio(independent_bins: f64, alpha: f64) -> f64 {
+    ((independent_bins.log10() - alpha.log10()) / std::f64::consts::LOG10_2).sqrt()
+}
+
 /// The largest peak within `centre ± half` and its significance over the
 /// floor around `expected`.
-fn measure(
+pub(super) fn measure(
     spectrum: &OrderSpectrum,
     k: usize,
     expected: f64,
     centre: f64,
     half: f64,
     opts: &DiagnosisOptions,
-) -> HarmonicPeak {
+) -> (HarmonicPeak, Window) {
     let res = spectrum.resolution_orders;
     let a = &spectrum.amplitude;
     let last = a.len().saturating_sub(2);
@@ -227,7 +238,11 @@ fn measure(
     let on_shaft_line = whole >= 1.0
         && (peak.order - whole).abs() <= SHAFT_LINE_BINS * res
         && (expected - whole).abs() > SHAFT_LINE_BINS * res;
-    HarmonicPeak {
+    let window = Window {
+        independent_bins: independent,
+        has_peak: best.is_some(),
+    };
+    let peak = HarmonicPeak {
         k,
         expected_order: expected,
         found_order: peak.order,
@@ -242,5 +257,6 @@ fn measure(
         evidence,
         significant: p <= opts.harmonic_alpha,
         explained_by: on_shaft_line.then_some(Explanation::Shaft),
-    }
+    };
+    (peak, window)
 }

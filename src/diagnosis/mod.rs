@@ -15,9 +15,11 @@
 //! `docs/analysis.md` explains the rules and their numbers.
 
 mod harmonics;
+mod line;
 mod verdict;
 
 pub use harmonics::{find_harmonics, Explanation, HarmonicPeak};
+pub use line::{search_line, LineSearch};
 pub use verdict::{diagnose, Diagnosis, Evidence};
 
 use crate::signal::AnalysisError;

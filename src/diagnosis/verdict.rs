@@ -25,6 +25,27 @@ pub struct Diagnosis {
     pub reason: String,
 }
 
+/// The strongest family (largest joint evidence): the one whose lines
+/// explain the others'.
+pub(super) fn leader(findings: &[FaultFinding]) -> Option<usize> {
+    findings
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.evidence.total_cmp(&b.1.evidence))
+        .map(|(i, _)| i)
+}
+
+/// The orders a family's lines explain in other families: each of its
+/// significant, unexplained lines and their ±1..=3 shaft-order sidebands.
+pub(super) fn explaining_orders(finding: &FaultFinding) -> Vec<f64> {
+    finding
+        .harmonics
+        .iter()
+        .filter(|h| h.significant && h.explained_by.is_none())
+        .flat_map(|h| (-SIDEBANDS..=SIDEBANDS).map(move |n| h.found_order + n as f64))
+        .collect()
+}
+
 /// Names the family with significant harmonics, or `none`.
 ///
 /// A family qualifies when its main line is significant and its joint
@@ -54,19 +75,9 @@ pub fn diagnose(
                 .iter()
                 .any(|h| h.k <= main_k && h.significant && h.explained_by.is_none())
     };
-    let leader = findings
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.evidence.total_cmp(&b.1.evidence))
-        .map(|(i, _)| i);
-    if let Some(w) = leader {
+    if let Some(w) = leader(findings) {
         let kind = findings[w].kind;
-        let lines: Vec<f64> = findings[w]
-            .harmonics
-            .iter()
-            .filter(|h| h.significant && h.explained_by.is_none())
-            .flat_map(|h| (-SIDEBANDS..=SIDEBANDS).map(move |n| h.found_order + n as f64))
-            .collect();
+        let lines = explaining_orders(&findings[w]);
         let tol = opts.min_search_bins * resolution_orders;
         for (i, f) in findings.iter_mut().enumerate() {
             if i == w {
