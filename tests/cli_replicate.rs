@@ -1,9 +1,12 @@
 //! Black-box tests of `axlebox replicate` and `axlebox simulate` on short
 //! cases (the full paper cases run in `replicate all`, not here).
 
+mod replicate_common;
+
 use std::path::Path;
 
 use assert_cmd::Command;
+use replicate_common::{json, one_line_error, replicate};
 
 fn axlebox() -> Command {
     Command::cargo_bin("axlebox").unwrap()
@@ -27,6 +30,7 @@ seed = 3
 
 [analysis]
 speed = "true"
+search_window = 0.003
 
 [[checks]]
 check = "order"
@@ -60,10 +64,32 @@ fn replicate_writes_the_summary_shape_and_passes() {
     assert_eq!(case["id"], "short-outer");
     assert!(case["wall_s"].as_f64().unwrap() > 0.0);
     let check = &case["checks"][0];
-    for key in ["name", "expected", "found", "rel_error", "bound", "passed"] {
+    for key in [
+        "name",
+        "expected",
+        "found",
+        "rel_error",
+        "bound",
+        "passed",
+        "failure",
+        "window_orders",
+        "threshold_snr_db",
+        "snr_db",
+    ] {
         assert!(check.get(key).is_some(), "missing {key}: {check}");
     }
     assert!(check["rel_error"].as_f64().unwrap() <= 0.001);
+    // What the check tested: its window holds 3 × the bound on each side
+    // and the line stands above the significance threshold.
+    let window = check["window_orders"].as_f64().unwrap();
+    assert!(window >= 3.0 * 0.001 * check["expected"].as_f64().unwrap());
+    assert!(check["snr_db"].as_f64().unwrap() > check["threshold_snr_db"].as_f64().unwrap());
+    assert!(check["failure"].is_null(), "{check}");
+    let page = std::fs::read_to_string(out.path().join("short-outer/index.html")).unwrap();
+    assert!(
+        page.contains("search window") && page.contains("orders (±"),
+        "window column"
+    );
     for file in [
         "index.html",
         "short-outer/index.html",
@@ -80,13 +106,36 @@ fn a_failed_gated_check_exits_1() {
     // Ask for the inner-race line in an outer-fault record: it is not there.
     let text = SHORT_CASE.replace("family = \"outer\"", "family = \"inner\"");
     write_case(cases.path(), "short-outer", &text);
-    axlebox()
-        .args(["replicate", "short-outer", "--quiet", "--cases-dir"])
-        .arg(cases.path())
-        .arg("--out")
-        .arg(out.path())
-        .assert()
-        .code(1);
+    replicate("short-outer", cases.path(), Some(out.path())).code(1);
+    let summary = json(&out.path().join("summary.json"));
+    let check = &summary["cases"][0]["checks"][0];
+    assert_eq!(check["passed"], false);
+    assert!(check["failure"].is_string(), "{check}");
+}
+
+/// A window no wider than three bounds could not hold a failing value:
+/// the case is refused when loaded, in one line naming the case file and
+/// the check, before anything runs.
+#[test]
+fn a_window_too_narrow_for_its_bound_is_refused_at_load() {
+    let cases = tempfile::tempdir().unwrap();
+    let narrow = SHORT_CASE.replace("search_window = 0.003", "search_window = 0.002");
+    write_case(cases.path(), "short-outer", &narrow);
+    let out = cases.path().join("out");
+    let err = one_line_error(&replicate("short-outer", cases.path(), Some(&out)).code(2));
+    assert!(
+        err.contains("short-outer.toml")
+            && err.contains("checks[0].window")
+            && err.contains("outer 1x, paper")
+            && err.contains("cannot fail"),
+        "{err}"
+    );
+    assert!(!out.exists(), "nothing ran");
+    // No window at all is refused the same way.
+    let none = SHORT_CASE.replace("search_window = 0.003\n", "");
+    write_case(cases.path(), "short-outer", &none);
+    let err = one_line_error(&replicate("short-outer", cases.path(), None).code(2));
+    assert!(err.contains("search_window"), "{err}");
 }
 
 #[test]
@@ -347,4 +396,72 @@ fn simulate_refuses_runs_it_could_not_finish_or_record() {
         .assert()
         .success();
     assert!(out.exists());
+}
+
+/// `[analysis] speed` may list several sources: each run is simulated
+/// once and analysed under each, a check reads the source it names (the
+/// first by default), and its row says which. The estimated speed's
+/// accuracy is the tracker's business; only the plumbing is checked here.
+#[test]
+fn each_run_is_analysed_once_per_speed_source() {
+    let cases = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let both = SHORT_CASE.replace("speed = \"true\"", "speed = [\"true\", \"estimated\"]")
+        + r#"
+[[checks]]
+check = "order"
+kind = "gated"
+variant = "paper"
+family = "outer"
+k = 1
+bound = 0.005
+window = 0.015
+speed = "estimated"
+"#;
+    write_case(cases.path(), "short-outer", &both);
+    let run = replicate("short-outer", cases.path(), Some(out.path()));
+    let code = run.get_output().status.code();
+    assert!(matches!(code, Some(0 | 1)), "{:?}", run.get_output());
+    let summary = json(&out.path().join("summary.json"));
+    let names: Vec<&str> = summary["cases"][0]["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "outer 1x (paper, true speed)",
+            "outer 1x (paper, estimated speed)"
+        ]
+    );
+    let result: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.path().join("short-outer/result.json")).unwrap())
+            .unwrap();
+    let run = &result["runs"][0];
+    let sources: Vec<&str> = run["analyses"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a["speed_source"].as_str().unwrap())
+        .collect();
+    assert_eq!(sources, ["true", "estimated"]);
+    assert!(run["analyses"][0]["speed"].is_null());
+    assert!(run["analyses"][1]["speed"]["estimated_rpm"].is_array());
+    // Waveform, speed, and one order spectrum per source.
+    for i in 0..4 {
+        assert!(out
+            .path()
+            .join(format!("short-outer/run0-{i}.png"))
+            .exists());
+    }
+    // A check may not read a source the case does not analyse.
+    let only_true = both.replace("speed = [\"true\", \"estimated\"]", "speed = \"true\"");
+    write_case(cases.path(), "short-outer", &only_true);
+    let err = one_line_error(&replicate("short-outer", cases.path(), None).code(2));
+    assert!(
+        err.contains("checks[1].speed") && err.contains("estimated speed"),
+        "{err}"
+    );
 }

@@ -17,7 +17,9 @@ fn row(case: &str, link: Option<&str>, status: Status) -> ResultRow {
         ours: "3.57".into(),
         error: "0.3 %".into(),
         bound: "≤ 2 %".into(),
+        search: None,
         status,
+        why: None,
     }
 }
 

@@ -1,5 +1,6 @@
 //! What a case verifies.
 
+use super::SpeedSource;
 use crate::model::{FaultKind, Variant};
 
 /// Gated checks fail the run; claims are reported only.
@@ -25,6 +26,23 @@ pub enum Family {
     Roller,
 }
 
+impl Family {
+    /// The family's name in reports ("outer", "inner", "roller").
+    pub fn name(self) -> &'static str {
+        self.verdict().name()
+    }
+
+    /// The family as the analysis's findings and verdict name it.
+    pub fn verdict(self) -> crate::diagnosis::FaultKind {
+        use crate::diagnosis::FaultKind as Verdict;
+        match self {
+            Family::Outer => Verdict::Outer,
+            Family::Inner => Verdict::Inner,
+            Family::Roller => Verdict::Roller,
+        }
+    }
+}
+
 /// A level that "grows", "beats the control" or "stays above".
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -41,23 +59,62 @@ pub enum Metric {
     RmsAccel,
 }
 
+impl Metric {
+    /// The metric's name in reports.
+    pub fn label(self) -> &'static str {
+        match self {
+            Metric::Acsf => "ACSF",
+            Metric::SnrDb => "SNR",
+            Metric::PeakAccel => "peak acceleration",
+            Metric::RmsAccel => "RMS acceleration",
+        }
+    }
+}
+
+/// One harmonic of a family, searched on its own around k × theory: the
+/// fields of an `order` check (the line is there, within `bound`) and of an
+/// `absent` check (no significant line of the family is there).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineCheck {
+    /// Gated or claim.
+    pub kind: CheckKind,
+    /// Model variant whose runs are checked.
+    pub variant: Variant,
+    /// Fault family.
+    pub family: Family,
+    /// Harmonic, 1..=3.
+    pub k: u32,
+    /// Relative error bound, e.g. 0.001 for 0.1 %.
+    pub bound: f64,
+    /// Half-width of the search window relative to k × theory (default
+    /// `[analysis] search_window`); at least 3 × `bound`, so that a value
+    /// outside the bound can be found. The spectrum's resolution (3 bins)
+    /// only widens it.
+    #[serde(default)]
+    pub window: Option<f64>,
+    /// Speed source whose analysis is read (default: the case's first).
+    #[serde(default)]
+    pub speed: Option<SpeedSource>,
+    /// Why this family and harmonic (shown in the report).
+    #[serde(default)]
+    pub note: Option<String>,
+}
+
 /// One check of a case.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(tag = "check", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum Check {
-    /// The k-th harmonic of a family's order is found within `bound`
-    /// (relative) of k × theory, in every run of `variant` (every size).
-    Order {
-        kind: CheckKind,
-        variant: Variant,
-        family: Family,
-        k: u32,
-        /// Relative error bound, e.g. 0.001 for 0.1 %.
-        bound: f64,
-        /// Why this family and harmonic (shown in the report).
-        #[serde(default)]
-        note: Option<String>,
-    },
+    /// The k-th harmonic of a family is found on its own around k × theory,
+    /// significant over its local floor, not explained by a shaft line or
+    /// another family, and within `bound` (relative) of k × theory, in every
+    /// run of `variant` (every size). A harmonic above the family's main
+    /// lines also needs a main line that passes.
+    Order(LineCheck),
+    /// The family is not present at harmonic k in any run of `variant`: no
+    /// significant line in the window that nothing else explains (above the
+    /// main lines: or no main line of the family either).
+    Absent(LineCheck),
     /// Every run of `variant` beats the same analysis of the healthy control
     /// case by at least `margin` in `metric` (dB for levels: 20·log10 ratio).
     BeatsControl {
@@ -90,11 +147,15 @@ pub enum Check {
         metric: Metric,
         min_rank_correlation: f64,
     },
-    /// The analysis's verdict on every run of `variant` is `expected`.
+    /// The analysis's verdict on every run of `variant` is `expected`, with
+    /// the level gate of `[analysis]` (a healthy control or a fixed limit).
     Diagnosis {
         kind: CheckKind,
         variant: Variant,
         expected: FaultKind,
+        /// Speed source whose analysis is read (default: the case's first).
+        #[serde(default)]
+        speed: Option<SpeedSource>,
     },
     /// The speed estimated from the vibration is within `bound` (relative RMS
     /// over the part above 20 % of max speed, first and last 5 % excluded) of
@@ -117,17 +178,50 @@ fn first_harmonic() -> u32 {
     1
 }
 
+/// The verdict a simulated fault should get.
+pub fn expected_verdict(fault: FaultKind) -> crate::diagnosis::FaultKind {
+    use crate::diagnosis::FaultKind as Verdict;
+    match fault {
+        FaultKind::None => Verdict::None,
+        FaultKind::Outer => Verdict::Outer,
+        FaultKind::Inner => Verdict::Inner,
+        FaultKind::Roller => Verdict::Roller,
+    }
+}
+
 impl Check {
     /// Gated or claim.
     pub fn kind(&self) -> CheckKind {
         match self {
-            Check::Order { kind, .. }
-            | Check::BeatsControl { kind, .. }
+            Check::Order(line) | Check::Absent(line) => line.kind,
+            Check::BeatsControl { kind, .. }
             | Check::AboveOther { kind, .. }
             | Check::GrowsWithSize { kind, .. }
             | Check::Diagnosis { kind, .. }
             | Check::SpeedEstimate { kind, .. }
             | Check::SpeedFit { kind, .. } => *kind,
+        }
+    }
+
+    /// The model variant whose runs the check reads.
+    pub fn variant(&self) -> Variant {
+        match self {
+            Check::Order(line) | Check::Absent(line) => line.variant,
+            Check::BeatsControl { variant, .. }
+            | Check::AboveOther { variant, .. }
+            | Check::GrowsWithSize { variant, .. }
+            | Check::Diagnosis { variant, .. }
+            | Check::SpeedEstimate { variant, .. }
+            | Check::SpeedFit { variant, .. } => *variant,
+        }
+    }
+
+    /// The speed source the check names, if it names one.
+    pub fn speed(&self) -> Option<SpeedSource> {
+        match self {
+            Check::Order(line) | Check::Absent(line) => line.speed,
+            Check::Diagnosis { speed, .. } => *speed,
+            _ => None,
         }
     }
 

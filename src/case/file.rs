@@ -2,20 +2,10 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{CaseError, Check};
+use super::{CaseError, Check, SpeedSources};
 use crate::model::Variant;
 use crate::signal::OrderMethod;
 use crate::simulation::SimulationSpec;
-
-/// Where the analysis takes the shaft speed from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SpeedSource {
-    /// The simulated (true) speed profile.
-    True,
-    /// Estimated from the vibration alone (tacholess tracker).
-    Estimated,
-}
 
 /// A simulated channel to analyse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -49,8 +39,9 @@ pub struct AnalysisSpec {
     /// Channel analysed (default: right outer ring, vertical).
     #[serde(default = "default_channel")]
     pub channel: AnalysedChannel,
-    /// Speed source.
-    pub speed: SpeedSource,
+    /// Speed source, or several (`["true", "estimated"]`): each run is then
+    /// analysed once per source, from one simulation.
+    pub speed: SpeedSources,
     /// Spectrum method (default computed order tracking).
     #[serde(default = "default_method")]
     pub method: OrderMethod,
@@ -63,11 +54,32 @@ pub struct AnalysisSpec {
     /// The paper's re-simulation loop.
     #[serde(default = "default_refit")]
     pub refit: Refit,
-    /// Band RMS below which no fault verdict is given, m/s²: the level gate
-    /// of the verdict (`docs/analysis.md`). Peak positions alone cannot tell
-    /// a fault from health (NOTES.md, last section); level can.
+    /// Half-width of the order and absence checks' search windows,
+    /// relative to k × theory (a check's own `window` overrides it).
+    #[serde(default)]
+    pub search_window: Option<f64>,
+    /// The verdict's level gate from a healthy control run in the same
+    /// replication: a fault is named only when the band level exceeds the
+    /// control's level in the same band by `margin_db`. Peak positions
+    /// alone cannot tell a fault from health (NOTES.md, last section);
+    /// level can.
+    #[serde(default)]
+    pub healthy_control: Option<HealthyControl>,
+    /// A fixed level gate, m/s² of band RMS, for cases without a healthy
+    /// control (the case file says how it was derived).
     #[serde(default)]
     pub healthy_band_rms_m_s2: Option<f64>,
+}
+
+/// `[analysis] healthy_control`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HealthyControl {
+    /// Id of the healthy case (same model and speed, no fault).
+    pub case: String,
+    /// How far above the control's band level a fault must be, dB
+    /// (20·log10 of the RMS ratio).
+    pub margin_db: f64,
 }
 
 fn default_channel() -> AnalysedChannel {
@@ -121,6 +133,17 @@ pub struct Case {
 }
 
 impl Case {
+    /// Other cases whose runs this case's checks and level gate read.
+    pub fn dependencies(&self) -> Vec<&str> {
+        let mut deps: Vec<&str> = self.checks.iter().filter_map(Check::depends_on).collect();
+        if let Some(c) = &self.analysis.healthy_control {
+            deps.push(&c.case);
+        }
+        deps.sort_unstable();
+        deps.dedup();
+        deps
+    }
+
     /// The (variant, fault size in mm) of every run, in a fixed order.
     pub fn runs(&self) -> Vec<(Variant, f64)> {
         let variants = if self.sweep.variants.is_empty() {
@@ -151,58 +174,7 @@ pub fn load_case(path: &Path) -> Result<Case, CaseError> {
         message: crate::toml_error_message(&text, &e),
     })?;
     case.path = path.to_path_buf();
-    let invalid = |key: &str, rule: String| CaseError::Invalid {
-        path: path.to_path_buf(),
-        key: key.to_string(),
-        rule,
-    };
-    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
-    if case.id != stem {
-        return Err(invalid(
-            "id",
-            format!("is `{}` but the file is `{stem}.toml`", case.id),
-        ));
-    }
-    if case
-        .sweep
-        .fault_sizes_mm
-        .iter()
-        .any(|s| !(s.is_finite() && *s > 0.0))
-    {
-        return Err(invalid(
-            "sweep.fault_sizes_mm",
-            "must all be positive".into(),
-        ));
-    }
-    for check in &case.checks {
-        let (variant, bound) = match check {
-            Check::Order {
-                variant, k, bound, ..
-            } => {
-                if !(1..=3).contains(k) {
-                    return Err(invalid("checks.k", format!("is {k}; must be 1, 2 or 3")));
-                }
-                (*variant, Some(*bound))
-            }
-            Check::SpeedEstimate { variant, bound, .. }
-            | Check::SpeedFit { variant, bound, .. } => (*variant, Some(*bound)),
-            Check::Diagnosis { variant, .. }
-            | Check::BeatsControl { variant, .. }
-            | Check::AboveOther { variant, .. }
-            | Check::GrowsWithSize { variant, .. } => (*variant, None),
-        };
-        if let Some(b) = bound {
-            if !(b.is_finite() && b > 0.0) {
-                return Err(invalid("checks.bound", format!("is {b}; must be positive")));
-            }
-        }
-        if !case.runs().iter().any(|(v, _)| *v == variant) {
-            return Err(invalid(
-                "checks.variant",
-                format!("{variant:?} is not among the case's variants"),
-            ));
-        }
-    }
+    super::rules::check(&case, path)?;
     Ok(case)
 }
 
@@ -236,10 +208,8 @@ mod tests {
         for p in paths {
             let case = load_case(&p).unwrap_or_else(|e| panic!("{e}"));
             assert!(!case.runs().is_empty());
-            for check in &case.checks {
-                if let Some(dep) = check.depends_on() {
-                    assert!(cases_dir().join(format!("{dep}.toml")).exists(), "{dep}");
-                }
+            for dep in case.dependencies() {
+                assert!(cases_dir().join(format!("{dep}.toml")).exists(), "{dep}");
             }
         }
     }

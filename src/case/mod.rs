@@ -4,14 +4,19 @@
 //! (one run per model variant and fault size), how to analyse it, and what to
 //! check. Checks are of two kinds: **gated** (a bound that must hold; a failure
 //! fails `replicate`) and **claim** (a statement of the paper, reported as
-//! reproduced or not with the evidence, never gating).
+//! reproduced or not with the evidence, never gating). What each check kind
+//! proves, and what it cannot, is in `docs/gate.md`.
 
 mod check;
 mod error;
 mod file;
+mod rules;
+mod speed_source;
 
-pub use check::{Check, CheckKind, Family, Metric};
+pub use check::{expected_verdict, Check, CheckKind, Family, LineCheck, Metric};
 pub use error::CaseError;
 pub use file::{
-    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, Refit, SpeedSource, SweepSpec,
+    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, HealthyControl, Refit, SweepSpec,
 };
+pub use rules::{MAX_WINDOW, MIN_WINDOW_OVER_BOUND};
+pub use speed_source::{SpeedSource, SpeedSources};

@@ -6,7 +6,7 @@ use crate::report::{
     lines, order_spectrum, waveform, Channel, Frame, LegendPosition, LinesChart, OrderFamily, Peak,
     ReportError, Series, SpectrumChart, Stroke, WaveformChart,
 };
-use crate::signal::Analysis;
+use crate::signal::{Analysis, OrderMethod};
 use crate::speed::SpeedProfile;
 
 /// A rendered chart and its caption.
@@ -33,10 +33,11 @@ pub struct RunCharts<'a> {
     pub channel: &'a str,
     /// The simulated speed.
     pub truth: &'a SpeedProfile,
-    /// Estimated speed, when the analysis estimated it.
+    /// Estimated speed, when an analysis estimated it.
     pub speed: Option<&'a SpeedComparison>,
-    /// The analysis.
-    pub analysis: &'a Analysis,
+    /// The analyses, each with its speed source's name when the run has
+    /// more than one.
+    pub spectra: Vec<(Option<&'a str>, &'a Analysis)>,
     /// Theory orders.
     pub orders: &'a CharacteristicOrders,
 }
@@ -113,7 +114,14 @@ impl RunCharts<'_> {
             png: speed_png,
         });
 
-        let a = self.analysis;
+        for &(source, a) in &self.spectra {
+            charts.push(self.spectrum(source, a)?);
+        }
+        Ok(charts)
+    }
+
+    /// The order spectrum of one analysis, its significant lines marked.
+    fn spectrum(&self, source: Option<&str>, a: &Analysis) -> Result<Chart, ReportError> {
         let peaks: Vec<Peak> = a
             .faults
             .iter()
@@ -146,8 +154,12 @@ impl RunCharts<'_> {
             &SpectrumChart {
                 frame: Frame::new(
                     &format!(
-                        "Order spectrum ({}, {:?}, band {:.0}-{:.0} Hz)",
-                        self.label, a.method, a.band_hz.0, a.band_hz.1
+                        "Order spectrum ({}{}, {}, band {:.0}-{:.0} Hz)",
+                        self.label,
+                        source.map_or(String::new(), |s| format!(", {s}")),
+                        method_name(a.method),
+                        a.band_hz.0,
+                        a.band_hz.1
                     ),
                     "order (multiples of shaft speed)",
                     "amplitude of the normalised squared envelope",
@@ -159,14 +171,22 @@ impl RunCharts<'_> {
             &a.spectrum.amplitude,
             &peaks,
         )?;
-        charts.push(Chart {
+        // The verdict is not in the caption: the chart is drawn before a
+        // healthy control's level gate is applied (the page states it).
+        Ok(Chart {
             caption: format!(
-                "Envelope order spectrum; verdict `{}` (confidence {:.2})",
-                a.diagnosis.kind.name(),
-                a.diagnosis.confidence
+                "Envelope order spectrum{}, significant lines marked",
+                source.map_or(String::new(), |s| format!(" ({s})")),
             ),
             png: spectrum,
-        });
-        Ok(charts)
+        })
+    }
+}
+
+/// The spectrum method in words.
+pub fn method_name(m: OrderMethod) -> &'static str {
+    match m {
+        OrderMethod::ComputedOrderTracking => "computed order tracking",
+        OrderMethod::AngleTime => "angle-time",
     }
 }

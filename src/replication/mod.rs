@@ -4,8 +4,10 @@
 mod charts;
 mod checks;
 mod error;
+mod level;
 mod outcome;
 mod pages;
+mod rank;
 mod runner;
 mod schedule;
 mod speed;
@@ -14,8 +16,12 @@ mod summary;
 pub use charts::{Chart, RunCharts};
 pub use checks::{case_family, evaluate, Results};
 pub use error::ReplicationError;
-pub use outcome::{CaseOutcome, CheckOutcome, RunOutcome, SpeedComparison};
+pub use level::{apply_level_gates, LevelSpectrum};
+pub use outcome::{
+    CaseOutcome, CheckOutcome, LevelGate, RunOutcome, SourcedAnalysis, SpeedComparison,
+};
 pub use pages::write_pages;
-pub use runner::{run_all, simulate_channel, Progress, RunOptions};
+pub use rank::spearman;
+pub use runner::{analysis_options, run_all, simulate_channel, Progress, RunOptions};
 pub use speed::{estimate_speed, scored_rel_rms, EstimatedSpeed};
 pub use summary::{replicate, select_cases, Summary, SummaryCase, SummaryCheck};

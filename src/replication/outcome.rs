@@ -1,6 +1,7 @@
 //! What a replication produced: per run, per check, per case.
 
-use crate::case::CheckKind;
+use super::level::LevelSpectrum;
+use crate::case::{CheckKind, SpeedSource};
 use crate::model::Variant;
 use crate::signal::Analysis;
 
@@ -25,6 +26,86 @@ pub struct SpeedComparison {
     pub fit_rel_rms: f64,
 }
 
+/// The verdict's level gate as applied to one analysis.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "from", rename_all = "kebab-case")]
+pub enum LevelGate {
+    /// A fixed limit from the case file.
+    Fixed {
+        /// Band RMS below which no fault is named, m/s².
+        limit_band_rms_m_s2: f64,
+    },
+    /// The healthy control's level through this run's band-pass filter,
+    /// plus a margin.
+    Control {
+        /// The control case.
+        case: String,
+        /// The control run's band RMS in this run's band, m/s².
+        control_band_rms_m_s2: f64,
+        /// Margin over it, dB.
+        margin_db: f64,
+        /// Band RMS below which no fault is named, m/s².
+        limit_band_rms_m_s2: f64,
+    },
+    /// The case names a control that has no matching run: the verdict is
+    /// the spectrum's alone and a verdict check fails.
+    Missing {
+        /// What is missing, in words.
+        reason: String,
+    },
+}
+
+impl LevelGate {
+    /// The limit, when there is one.
+    pub fn limit_band_rms_m_s2(&self) -> Option<f64> {
+        match self {
+            LevelGate::Fixed {
+                limit_band_rms_m_s2,
+            }
+            | LevelGate::Control {
+                limit_band_rms_m_s2,
+                ..
+            } => Some(*limit_band_rms_m_s2),
+            LevelGate::Missing { .. } => None,
+        }
+    }
+
+    /// The gate in words: "healthy control eq25-healthy 1.43e-8 m/s² in
+    /// this band + 20.0 dB = 1.43e-7 m/s²".
+    pub fn describe(&self) -> String {
+        match self {
+            LevelGate::Fixed {
+                limit_band_rms_m_s2,
+            } => format!("fixed healthy limit {limit_band_rms_m_s2:.3e} m/s²"),
+            LevelGate::Control {
+                case,
+                control_band_rms_m_s2,
+                margin_db,
+                limit_band_rms_m_s2,
+            } => format!(
+                "healthy control {case} {control_band_rms_m_s2:.3e} m/s² in this band + \
+                 {margin_db:.1} dB = {limit_band_rms_m_s2:.3e} m/s²"
+            ),
+            LevelGate::Missing { reason } => reason.clone(),
+        }
+    }
+}
+
+/// One analysis of a run's record, under one speed source.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SourcedAnalysis {
+    /// Where the analysis took the shaft speed from.
+    pub speed_source: SpeedSource,
+    /// The order analysis (its verdict with the case's level gate).
+    pub analysis: Analysis,
+    /// The analysis after the paper's re-simulation loop, when run.
+    pub refit_analysis: Option<Analysis>,
+    /// Estimated vs true speed, when the speed was estimated.
+    pub speed: Option<SpeedComparison>,
+    /// The verdict's level gate, when the case has one.
+    pub level_gate: Option<LevelGate>,
+}
+
 /// One simulated and analysed run of a case.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct RunOutcome {
@@ -38,15 +119,64 @@ pub struct RunOutcome {
     pub peak_accel_m_s2: f64,
     /// RMS acceleration of the analysed channel, m/s².
     pub rms_accel_m_s2: f64,
-    /// The order analysis.
-    pub analysis: Analysis,
-    /// The analysis after the paper's re-simulation loop, when run.
-    pub refit_analysis: Option<Analysis>,
-    /// Estimated vs true speed, when the speed was estimated.
-    pub speed: Option<SpeedComparison>,
+    /// One analysis per speed source, in the case's order (never empty).
+    pub analyses: Vec<SourcedAnalysis>,
+    /// Power spectral density of the analysed channel over the analysed
+    /// span: a control's level in another run's band (not in the JSON).
+    #[serde(skip)]
+    pub level_spectrum: LevelSpectrum,
     /// Waveform, speed and spectrum charts (not in the JSON).
     #[serde(skip)]
     pub charts: Vec<super::charts::Chart>,
+}
+
+impl RunOutcome {
+    /// A run of `variant` and `fault_size_mm` whose analysed channel `x`
+    /// (at `fs_hz`) was analysed as `analyses` (the first source's span
+    /// sets the level spectrum's); no wall time, no charts.
+    pub fn new(
+        variant: Variant,
+        fault_size_mm: f64,
+        x: &[f64],
+        fs_hz: f64,
+        analyses: Vec<SourcedAnalysis>,
+    ) -> Self {
+        let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
+        let level_spectrum = match analyses.first() {
+            Some(a) => {
+                let (t0_s, t1_s) = a.analysis.analysed_span_s;
+                let at = |t: f64| ((t * fs_hz).round().max(0.0) as usize).min(x.len());
+                LevelSpectrum::of_span(x, at(t0_s)..at(t1_s).max(at(t0_s)), fs_hz)
+            }
+            None => LevelSpectrum::default(),
+        };
+        Self {
+            variant,
+            fault_size_mm,
+            wall_s: 0.0,
+            peak_accel_m_s2: peak,
+            rms_accel_m_s2: rms,
+            analyses,
+            level_spectrum,
+            charts: Vec::new(),
+        }
+    }
+
+    /// The analysis under `source`, if the run has one.
+    pub fn analysis(&self, source: SpeedSource) -> Option<&SourcedAnalysis> {
+        self.analyses.iter().find(|a| a.speed_source == source)
+    }
+
+    /// The first source's analysis.
+    pub fn first(&self) -> &SourcedAnalysis {
+        &self.analyses[0]
+    }
+
+    /// The first estimated speed of the run, if a source estimated one.
+    pub fn estimated_speed(&self) -> Option<&SpeedComparison> {
+        self.analyses.iter().find_map(|a| a.speed.as_ref())
+    }
 }
 
 /// The result of one check (one row of the report's table).
@@ -69,6 +199,16 @@ pub struct CheckOutcome {
     pub paper_value: Option<f64>,
     /// Gated: the bound held. Claim: the claim was reproduced.
     pub passed: bool,
+    /// Why it did not pass, in words ("absent", "not significant",
+    /// "explained by a shaft line", "outside bound", …); `None` when it
+    /// passed.
+    pub failure: Option<String>,
+    /// A line search's window half-width, orders.
+    pub window_orders: Option<f64>,
+    /// The SNR a line needs in that window to be significant, dB.
+    pub threshold_snr_db: Option<f64>,
+    /// The line's measured SNR over its local floor, dB.
+    pub snr_db: Option<f64>,
     /// How to read the numbers.
     pub evidence: String,
 }

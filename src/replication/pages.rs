@@ -2,12 +2,13 @@
 
 use std::path::Path;
 
+use super::charts::method_name;
 use super::checks::case_family;
 use super::outcome::{CaseOutcome, CheckOutcome};
 use super::ReplicationError;
 use crate::case::{Case, CheckKind, Family, Metric};
 use crate::model::Variant;
-use crate::report::html::{index_page, write_html, Heading, Page, ResultRow, Status};
+use crate::report::html::{index_page, write_html, Heading, Page, ResultRow, SearchCells, Status};
 use crate::report::{
     sweep, write_png, Frame, LegendPosition, Marker, Stroke, SweepChart, SweepSeries,
 };
@@ -22,6 +23,21 @@ fn number(v: f64) -> String {
     } else {
         "—".into()
     }
+}
+
+/// A line check's window (orders, and relative to k × theory), measured
+/// SNR and significance threshold.
+fn search_cells(c: &CheckOutcome) -> Option<SearchCells> {
+    let window = c.window_orders?;
+    let db = |v: Option<f64>| v.map_or("—".into(), |v| format!("{v:.1} dB"));
+    Some(SearchCells {
+        window: format!(
+            "±{window:.4} orders (±{:.2} %)",
+            100.0 * window / c.expected
+        ),
+        snr: db(c.snr_db),
+        threshold: db(c.threshold_snr_db),
+    })
 }
 
 fn rows(case: &CaseOutcome, link: Option<&str>) -> Vec<ResultRow> {
@@ -53,11 +69,13 @@ fn rows(case: &CaseOutcome, link: Option<&str>) -> Vec<ResultRow> {
             } else {
                 "—".into()
             },
+            search: search_cells(c),
             status: match (c.kind, c.passed) {
                 (_, true) => Status::Pass,
                 (CheckKind::Gated, false) => Status::Fail,
                 (CheckKind::Claim, false) => Status::Skipped,
             },
+            why: c.failure.clone(),
         })
         .collect()
 }
@@ -96,10 +114,7 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
         })
         .filter(|d| !d.size_mm.is_empty())
         .collect();
-    let names: Vec<String> = data
-        .iter()
-        .map(|d| format!("{:?}", d.variant).to_lowercase())
-        .collect();
+    let names: Vec<String> = data.iter().map(|d| d.variant.name().to_string()).collect();
     // One series per variant: circles for the first, squares for the next;
     // ACSF solid above, peak acceleration dashed below.
     let series = |y: fn(&SweepData) -> &[f64], stroke: Stroke| -> Vec<SweepSeries> {
@@ -176,7 +191,10 @@ pub fn write_pages(
             "Gated checks must hold for the run to pass; claims are statements of the paper (or of \
              NOTES.md) reported as reproduced (pass) or not reproduced (skipped), never gating. \
              Theory orders are Eqs. 22-24 from Table 1 with Eq. 24's sign corrected; \
-             'paper' is the value the paper prints.",
+             'paper' is the value the paper prints. An order check searches its line on its own \
+             around k x theory in the window shown; it passes only when the line is significant \
+             over its local floor (SNR above the threshold shown), explained by nothing else and \
+             within the bound. docs/gate.md says what each check proves.",
         );
         page.heading(Heading::Section, "Checks");
         page.results(&rows(o, None)).map_err(report_err)?;
@@ -190,17 +208,25 @@ pub fn write_pages(
         for (i, run) in o.runs.iter().enumerate() {
             page.heading(
                 Heading::Subsection,
-                &format!("{:?}, L0 = {} mm", run.variant, run.fault_size_mm),
+                &format!("{}, L0 = {} mm", run.variant.name(), run.fault_size_mm),
             );
-            page.paragraph(&format!(
-                "band {:.0}-{:.0} Hz ({:?}); {:.1} revolutions analysed; verdict `{}`: {}",
-                run.analysis.band_hz.0,
-                run.analysis.band_hz.1,
-                run.analysis.method,
-                run.analysis.revolutions,
-                run.analysis.diagnosis.kind.name(),
-                run.analysis.diagnosis.reason
-            ));
+            for sa in &run.analyses {
+                let a = &sa.analysis;
+                page.paragraph(&format!(
+                    "{}: band {:.0}-{:.0} Hz ({}); {:.1} revolutions analysed; verdict `{}`: {}{}",
+                    sa.speed_source.label(),
+                    a.band_hz.0,
+                    a.band_hz.1,
+                    method_name(a.method),
+                    a.revolutions,
+                    a.diagnosis.kind.name(),
+                    a.diagnosis.reason,
+                    sa.level_gate.as_ref().map_or(String::new(), |g| format!(
+                        " (level gate: {})",
+                        g.describe()
+                    )),
+                ));
+            }
             for (j, chart) in run.charts.iter().enumerate() {
                 write_png(&dir.join(format!("run{i}-{j}.png")), &chart.png).map_err(report_err)?;
                 page.image_png(&chart.caption, &chart.png);

@@ -6,7 +6,7 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::sync::Mutex;
 
 use super::charts::RunCharts;
-use super::outcome::{RunOutcome, SpeedComparison};
+use super::outcome::{RunOutcome, SourcedAnalysis, SpeedComparison};
 use super::schedule::{jobs, Queue, Task};
 use super::speed::{estimate_speed, fault_family};
 use super::ReplicationError;
@@ -83,8 +83,10 @@ pub fn run_all(
                         .expect("static template"),
                 );
                 bar.set_prefix(format!(
-                    "{} {:?} {} mm",
-                    first.case.id, first.variant, first.fault_size_mm
+                    "{} {} {} mm",
+                    first.case.id,
+                    first.variant.name(),
+                    first.fault_size_mm
                 ));
                 let job_tasks: Vec<&Task> = job.tasks.iter().map(|&i| &tasks[i]).collect();
                 let outs = run_job(&job_tasks, &bar);
@@ -156,7 +158,10 @@ pub fn simulate_channel(
     Ok((x, sim))
 }
 
-fn analysis_options(case: &Case) -> AnalysisOptions {
+/// The analysis options a case's runs are analysed with (the verdict's
+/// level gate is the fixed limit, if the case gives one; a healthy
+/// control's is applied after every run, `level.rs`).
+pub fn analysis_options(case: &Case) -> AnalysisOptions {
     let mut opts = AnalysisOptions {
         method: case.analysis.method,
         ..AnalysisOptions::default()
@@ -184,8 +189,10 @@ fn run_job(tasks: &[&Task], bar: &ProgressBar) -> Vec<Result<RunOutcome, Replica
             // task order), so the others only point to it.
             let first = tasks[0];
             let shared = format!(
-                "its simulation is that of {} {:?} {} mm, which failed",
-                first.case.id, first.variant, first.fault_size_mm
+                "its simulation is that of {} {} {} mm, which failed",
+                first.case.id,
+                first.variant.name(),
+                first.fault_size_mm
             );
             std::iter::once(Err(e))
                 .chain(
@@ -196,8 +203,6 @@ fn run_job(tasks: &[&Task], bar: &ProgressBar) -> Vec<Result<RunOutcome, Replica
                 .collect()
         }
         Ok((x, sim)) => {
-            let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
             let record = Record { x, sim };
             let firsts: Vec<_> = tasks
                 .iter()
@@ -207,26 +212,37 @@ fn run_job(tasks: &[&Task], bar: &ProgressBar) -> Vec<Result<RunOutcome, Replica
                 })
                 .collect();
             let Record { x, sim } = record;
+            let runs: Vec<_> = tasks
+                .iter()
+                .zip(firsts)
+                .map(|(task, first)| {
+                    first.map(|(first, analysis_s)| {
+                        let mut run = RunOutcome::new(
+                            task.variant,
+                            task.fault_size_mm,
+                            &x,
+                            sim.spec().fs_hz,
+                            first.analyses,
+                        );
+                        run.charts = first.charts;
+                        run.wall_s = sim_s + analysis_s;
+                        run
+                    })
+                })
+                .collect();
             // The record is not needed by the re-simulations: free it first.
             drop(x);
             tasks
                 .iter()
-                .zip(firsts)
-                .map(|(task, first)| {
-                    let (first, analysis_s) = first?;
+                .zip(runs)
+                .map(|(task, run)| {
+                    let mut run = run?;
                     let t0 = Instant::now();
-                    let refit_analysis = refit(task, &first, &sim, bar)?;
-                    Ok(RunOutcome {
-                        variant: task.variant,
-                        fault_size_mm: task.fault_size_mm,
-                        wall_s: sim_s + analysis_s + t0.elapsed().as_secs_f64(),
-                        peak_accel_m_s2: peak,
-                        rms_accel_m_s2: rms,
-                        analysis: first.analysis,
-                        refit_analysis,
-                        speed: first.speed,
-                        charts: first.charts,
-                    })
+                    for a in &mut run.analyses {
+                        a.refit_analysis = refit(task, a.speed.as_ref(), &sim, bar)?;
+                    }
+                    run.wall_s += t0.elapsed().as_secs_f64();
+                    Ok(run)
                 })
                 .collect()
         }
@@ -239,13 +255,14 @@ struct Record {
     sim: Simulation,
 }
 
-/// A run's analysis of the record, before any re-simulation.
+/// A run's analyses of the record, before any re-simulation.
 struct FirstAnalysis {
-    analysis: crate::signal::Analysis,
-    speed: Option<SpeedComparison>,
+    analyses: Vec<SourcedAnalysis>,
     charts: Vec<super::charts::Chart>,
 }
 
+/// The record analysed under each of the case's speed sources, and the
+/// charts.
 fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationError> {
     let case = task.case;
     let spec = record.sim.spec();
@@ -253,51 +270,60 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
     let fs = spec.fs_hz;
     let orders = sim.orders();
     let opts = analysis_options(case);
-    let (profile, speed): (SpeedProfile, Option<SpeedComparison>) = match case.analysis.speed {
-        SpeedSource::True => (sim.speed().clone(), None),
-        SpeedSource::Estimated => {
-            let est = estimate_speed(
-                x,
-                fs,
-                &orders,
-                sim.speed(),
-                case.analysis.fit_degree,
-                fault_family(spec.fault, spec.variant),
-            )?;
-            (est.profile, Some(est.comparison))
-        }
-    };
-    let analysis = analyze(x, fs, &profile, &orders, &opts)?;
-    let label = format!("{:?}, L0 = {} mm", task.variant, task.fault_size_mm).to_lowercase();
+    let mut analyses = Vec::new();
+    for source in case.analysis.speed.iter() {
+        let (profile, speed): (SpeedProfile, Option<SpeedComparison>) = match source {
+            SpeedSource::True => (sim.speed().clone(), None),
+            SpeedSource::Estimated => {
+                let est = estimate_speed(
+                    x,
+                    fs,
+                    &orders,
+                    sim.speed(),
+                    case.analysis.fit_degree,
+                    fault_family(spec.fault, spec.variant),
+                )?;
+                (est.profile, Some(est.comparison))
+            }
+        };
+        analyses.push(SourcedAnalysis {
+            speed_source: source,
+            analysis: analyze(x, fs, &profile, &orders, &opts)?,
+            refit_analysis: None,
+            speed,
+            level_gate: None,
+        });
+    }
+    let label = format!("{}, L0 = {} mm", task.variant.name(), task.fault_size_mm);
+    let several = case.analysis.speed.is_several();
     let charts = RunCharts {
         label: &label,
         samples: x,
         fs_hz: fs,
         channel: channel_name(case.analysis.channel),
         truth: sim.speed(),
-        speed: speed.as_ref(),
-        analysis: &analysis,
+        speed: analyses.iter().find_map(|a| a.speed.as_ref()),
+        spectra: analyses
+            .iter()
+            .map(|a| (several.then(|| a.speed_source.label()), &a.analysis))
+            .collect(),
         orders: &orders,
     }
     .render()
     .map_err(|e| ReplicationError::Report(e.to_string()))?;
-    Ok(FirstAnalysis {
-        analysis,
-        speed,
-        charts,
-    })
+    Ok(FirstAnalysis { analyses, charts })
 }
 
 /// The paper's loop: the record re-simulated under the fitted speed and
 /// analysed again, when the case asks for it.
 fn refit(
     task: &Task,
-    first: &FirstAnalysis,
+    estimated: Option<&SpeedComparison>,
     sim: &Simulation,
     bar: &ProgressBar,
 ) -> Result<Option<crate::signal::Analysis>, ReplicationError> {
     let case = task.case;
-    match (case.analysis.refit, &first.speed) {
+    match (case.analysis.refit, estimated) {
         (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {
             let mut refit = task.spec();
             // The fit may dip below zero at the run's slow ends: the shaft

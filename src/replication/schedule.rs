@@ -73,7 +73,7 @@ pub(super) fn jobs(tasks: &[Task]) -> Vec<Job> {
     let mut jobs: Vec<Job> = Vec::new();
     let mut key_of_job: Vec<usize> = Vec::new();
     for (i, task) in tasks.iter().enumerate() {
-        let heavy = task.case.analysis.speed == SpeedSource::Estimated;
+        let heavy = task.case.analysis.speed.contains(SpeedSource::Estimated);
         match key_of_job.iter().position(|&k| keys[k] == keys[i]) {
             Some(j) => {
                 let job = &mut jobs[j];
@@ -168,5 +168,111 @@ impl<'a> Queue<'a> {
             }
             state = self.wake.wait(state).unwrap_or_else(|e| e.into_inner());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    /// A case of `duration_s` at `fs_hz`, its speed `estimated` or true,
+    /// with `noise` (and the seed that draws it) or none.
+    fn case(id: &str, duration_s: f64, estimated: bool, noise: bool, seed: u64) -> Case {
+        let noise = if noise {
+            "noise = { snr_db = 0.0, envelope = \"constant\" }"
+        } else {
+            ""
+        };
+        let speed = if estimated { "estimated" } else { "true" };
+        toml::from_str(&format!(
+            r#"
+id = "{id}"
+title = "t"
+paper = "p"
+[simulation]
+bearing = "crh-axlebox"
+fault = "outer"
+speed = {{ profile = "constant", speed_rpm = 1800.0 }}
+duration_s = {duration_s}
+fs_hz = 51200.0
+seed = {seed}
+{noise}
+[analysis]
+speed = "{speed}"
+"#
+        ))
+        .expect("test case")
+    }
+
+    fn task(case: &Case) -> Task<'_> {
+        Task {
+            case,
+            variant: Variant::Paper,
+            fault_size_mm: 1.0,
+        }
+    }
+
+    #[test]
+    fn runs_of_one_record_share_a_job_and_others_do_not() {
+        // Without noise the seed draws nothing: same record.
+        let (a, b) = (
+            case("a", 1.0, false, false, 1),
+            case("b", 1.0, false, false, 2),
+        );
+        // With noise it draws the noise: another record.
+        let (c, d) = (
+            case("c", 1.0, false, true, 1),
+            case("d", 1.0, false, true, 2),
+        );
+        let longer = case("e", 2.0, false, false, 1);
+        let tasks = [task(&a), task(&b), task(&c), task(&d), task(&longer)];
+        let jobs = jobs(&tasks);
+        let groups: Vec<&[usize]> = jobs.iter().map(|j| j.tasks.as_slice()).collect();
+        assert_eq!(groups, [&[0, 1][..], &[2], &[3], &[4]]);
+        // A shared job costs its simulation once plus each run's analysis.
+        let one = tasks[0].cost();
+        assert!((jobs[0].cost - (1.0 + ANALYSIS_SHARE) * one).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_queue_runs_longest_first_and_never_two_heavy_jobs_at_once() {
+        let cases = [
+            case("short", 1.0, false, false, 0),
+            case("long-heavy", 8.0, true, false, 0),
+            case("heavy", 6.0, true, false, 0),
+            case("middle", 4.0, false, false, 0),
+        ];
+        let tasks: Vec<Task> = cases.iter().map(task).collect();
+        let jobs = jobs(&tasks);
+        let heavy: Vec<bool> = jobs.iter().map(|j| j.heavy).collect();
+        assert_eq!(heavy, [false, true, true, false]);
+        let queue = Queue::new(&jobs);
+        // Longest first; with one heavy job out, the next heavy waits and
+        // the next light one goes first.
+        let first = queue.take().expect("a job");
+        assert_eq!(first.job, 1);
+        let second = queue.take().expect("a job");
+        assert_eq!(second.job, 3, "the light middle job jumps the heavy one");
+        let third = queue.take().expect("a job");
+        assert_eq!(third.job, 0);
+        // Only the heavy job is left: a worker asking for it waits until
+        // the running heavy job is done.
+        let released = AtomicBool::new(false);
+        std::thread::scope(|s| {
+            let waiter = s.spawn(|| {
+                let taken = queue.take().map(|t| t.job);
+                (taken, released.load(Ordering::SeqCst))
+            });
+            // Give the waiter time to ask first (it must then wait).
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            released.store(true, Ordering::SeqCst);
+            drop(first);
+            let (taken, after_release) = waiter.join().expect("waiter");
+            assert_eq!(taken, Some(2));
+            assert!(after_release, "a second heavy job started beside the first");
+        });
+        assert!(queue.take().is_none(), "the queue is empty");
+        drop((second, third));
     }
 }

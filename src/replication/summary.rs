@@ -53,6 +53,14 @@ pub struct SummaryCheck {
     pub paper_value: Option<f64>,
     /// Held (gated) / reproduced (claim).
     pub passed: bool,
+    /// Why not, in words; null when it passed.
+    pub failure: Option<String>,
+    /// A line search's window half-width, orders (null for other checks).
+    pub window_orders: Option<f64>,
+    /// SNR a line needs in that window to be significant, dB.
+    pub threshold_snr_db: Option<f64>,
+    /// The line's measured SNR over its local floor, dB.
+    pub snr_db: Option<f64>,
 }
 
 /// The cases `name` selects in `dir` ("all", an id, or a path), plus every
@@ -89,9 +97,9 @@ pub fn select_cases(dir: &Path, name: &str) -> Result<Vec<Case>, ReplicationErro
     let mut i = 0;
     while i < cases.len() {
         let deps: Vec<String> = cases[i]
-            .checks
-            .iter()
-            .filter_map(|c| c.depends_on().map(String::from))
+            .dependencies()
+            .into_iter()
+            .map(String::from)
             .collect();
         for dep in deps {
             if !cases.iter().any(|c| c.id == dep) {
@@ -129,7 +137,8 @@ pub fn replicate(
             source,
         })?;
     }
-    let grouped = run_all(cases, opts)?;
+    let mut grouped = run_all(cases, opts)?;
+    super::level::apply_level_gates(cases, &mut grouped);
     let results = Results {
         cases: cases
             .iter()
@@ -178,6 +187,10 @@ pub fn replicate(
                         bound: c.bound,
                         paper_value: c.paper_value,
                         passed: c.passed,
+                        failure: c.failure.clone(),
+                        window_orders: c.window_orders,
+                        threshold_snr_db: c.threshold_snr_db,
+                        snr_db: c.snr_db,
                     })
                     .collect(),
             })

@@ -80,8 +80,24 @@ pub struct ResultRow {
     pub error: String,
     /// The bound the error must stay within.
     pub bound: String,
+    /// The line search behind the number, for checks that search one.
+    pub search: Option<SearchCells>,
     /// Pass, fail or skipped.
     pub status: Status,
+    /// Why a row did not pass, in words (`"outside bound"`).
+    pub why: Option<String>,
+}
+
+/// What a line search tested, as text with units: its window, the SNR it
+/// measured and the SNR a line needs there to be significant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchCells {
+    /// Search window (`"±0.0229 orders"`).
+    pub window: String,
+    /// Measured SNR (`"59.8 dB"`).
+    pub snr: String,
+    /// Significance threshold (`"10.9 dB"`).
+    pub threshold: String,
 }
 
 /// Level of a heading below the page title.
@@ -173,12 +189,14 @@ impl Page {
     }
 
     /// Appends a results table (case, paper figure, theory, paper's value,
-    /// ours, error, bound, status), failing rows highlighted. Fails if a
-    /// row's link is not a relative path.
+    /// ours, error, bound, search window, SNR, significance threshold,
+    /// status and why), failing rows highlighted. Fails if a row's link is
+    /// not a relative path.
     pub fn results(&mut self, rows: &[ResultRow]) -> Result<&mut Self, ReportError> {
         let mut table = String::from(
             "<table class=\"results\">\n<tr><th>case</th><th>paper figure</th><th>theory</th>\
-             <th>paper's value</th><th>ours</th><th>error</th><th>bound</th><th>status</th></tr>\n",
+             <th>paper's value</th><th>ours</th><th>error</th><th>bound</th>\
+             <th>search window</th><th>SNR</th><th>significant above</th><th>status</th></tr>\n",
         );
         for (i, row) in rows.iter().enumerate() {
             let case = match &row.link {
@@ -191,18 +209,30 @@ impl Page {
                 None => escape(&row.case),
             };
             let class = row.status.class();
+            let dash = "—".to_string();
+            let (window, snr, threshold) = match &row.search {
+                Some(s) => (&s.window, &s.snr, &s.threshold),
+                None => (&dash, &dash, &dash),
+            };
+            let status = match &row.why {
+                Some(why) => format!("{}: {}", row.status.text(), escape(why)),
+                None => row.status.text().to_string(),
+            };
             let _ = writeln!(
                 table,
                 "<tr class=\"{class}\"><td>{case}</td><td>{}</td><td class=\"num\">{}</td>\
                  <td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>\
-                 <td class=\"num\">{}</td><td class=\"status {class}\">{}</td></tr>",
+                 <td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>\
+                 <td class=\"num\">{}</td><td class=\"status {class}\">{status}</td></tr>",
                 escape(&row.paper_figure),
                 escape(&row.theory),
                 escape(&row.paper_value),
                 escape(&row.ours),
                 escape(&row.error),
                 escape(&row.bound),
-                row.status.text(),
+                escape(window),
+                escape(snr),
+                escape(threshold),
             );
         }
         table.push_str("</table>\n");

@@ -1,0 +1,281 @@
+//! `order` and `absent` checks: one harmonic of a family, searched on its
+//! own around k × theory ([`crate::diagnosis::search_line`]).
+//!
+//! An `order` check passes when the line is found, significant over its
+//! local floor, explained by nothing else (a shaft line, or a line of the
+//! verdict's leading family), and within the bound; a harmonic above the
+//! family's main lines (k = 1; for a roller 1 or 2) also needs a main line
+//! that passes, since a higher harmonic alone is as likely another line's
+//! (the verdict's rule). An `absent` check passes when the family is not
+//! there: no significant, unexplained line in the window (above the main
+//! lines: or no main line present either).
+
+use super::{no_analysis, outcome, Context};
+use crate::case::LineCheck;
+use crate::diagnosis::{search_line, Explanation, LineSearch};
+use crate::reference::PaperValues;
+use crate::replication::outcome::CheckOutcome;
+use crate::signal::Analysis;
+
+/// What one harmonic's search came to against a bound.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Line {
+    /// No peak in the window (only a neighbour's flank), or the window
+    /// lies beyond the analysed orders.
+    Absent,
+    /// The window's largest peak is not significant over its floor.
+    NotSignificant,
+    /// Significant, but a shaft line or another family's.
+    Explained(Explanation),
+    /// Significant and unexplained, outside the bound.
+    OutsideBound,
+    /// Significant, unexplained and within the bound.
+    Within,
+}
+
+impl Line {
+    fn of(search: &LineSearch, bound: f64) -> Self {
+        match &search.peak {
+            None => Line::Absent,
+            Some(p) if !p.significant => Line::NotSignificant,
+            Some(p) => match p.explained_by {
+                Some(e) => Line::Explained(e),
+                None if p.rel_error.abs() <= bound => Line::Within,
+                None => Line::OutsideBound,
+            },
+        }
+    }
+
+    /// A significant line nothing else explains.
+    fn present(self) -> bool {
+        matches!(self, Line::OutsideBound | Line::Within)
+    }
+
+    /// The words a failed `order` row gives.
+    fn failure(self) -> String {
+        match self {
+            Line::Absent => "absent".into(),
+            Line::NotSignificant => "not significant".into(),
+            Line::Explained(e) => format!("explained by {}", explanation(e)),
+            Line::OutsideBound => "outside bound".into(),
+            Line::Within => "within bound".into(),
+        }
+    }
+}
+
+fn explanation(e: Explanation) -> &'static str {
+    match e {
+        Explanation::Shaft => "a shaft line",
+        Explanation::Outer => "the outer family",
+        Explanation::Inner => "the inner family",
+        Explanation::Roller => "the roller family",
+    }
+}
+
+/// The searches of harmonic `k` and of the family's main lines in one
+/// analysis, judged against `line.bound`.
+struct Judged {
+    search: LineSearch,
+    state: Line,
+    /// The main lines' states, when k is above them.
+    mains: Vec<(usize, Line)>,
+}
+
+fn judge(
+    a: &Analysis,
+    line: &LineCheck,
+    window: f64,
+    opts: &crate::diagnosis::DiagnosisOptions,
+) -> Option<Judged> {
+    let kind = line.family.verdict();
+    let finding = a.faults.iter().find(|f| f.kind == kind)?;
+    let search_k = |k: usize| {
+        search_line(
+            &a.spectrum,
+            &a.faults,
+            kind,
+            k,
+            finding.theory_order,
+            window,
+            opts,
+        )
+    };
+    let k = line.k as usize;
+    let search = search_k(k);
+    let state = Line::of(&search, line.bound);
+    let main_k = kind.main_harmonics();
+    let mains = if k > main_k {
+        (1..=main_k)
+            .map(|j| (j, Line::of(&search_k(j), line.bound)))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    Some(Judged {
+        search,
+        state,
+        mains,
+    })
+}
+
+/// The numbers of a search in the row and in words.
+fn fill(o: &mut CheckOutcome, j: &Judged, resolution_orders: f64) {
+    let s = &j.search;
+    o.expected = s.expected_order;
+    o.window_orders = Some(s.half_width_orders);
+    o.threshold_snr_db = Some(s.threshold_snr_db);
+    let window = format!(
+        "window ±{:.4} orders (±{:.2} %), significant above {:.1} dB, resolution {:.4} orders",
+        s.half_width_orders,
+        100.0 * s.half_width_orders / s.expected_order,
+        s.threshold_snr_db,
+        resolution_orders
+    );
+    o.evidence = match &s.peak {
+        Some(p) => {
+            o.found = p.found_order;
+            o.rel_error = p.rel_error.abs();
+            o.snr_db = Some(p.snr_db);
+            format!(
+                "found {:.5} ({:+.4} %), amplitude {:.3}, {:.1} dB over the local floor; {window}",
+                p.found_order,
+                100.0 * p.rel_error,
+                p.amplitude,
+                p.snr_db
+            )
+        }
+        None => format!("no peak in the window; {window}"),
+    };
+    for (jk, state) in &j.mains {
+        o.evidence += &format!("; main line {jk}x: {}", state.failure());
+    }
+}
+
+/// The analyses a line check reads in one run: the source's, and its
+/// re-simulation's when the case ran the paper's loop.
+fn analyses_of<'a>(
+    ctx: &Context<'a>,
+    line: &LineCheck,
+) -> Vec<(String, Option<(&'a Analysis, String)>)> {
+    let source = line
+        .speed
+        .unwrap_or_else(|| ctx.case.analysis.speed.first());
+    let mut out = Vec::new();
+    for r in ctx.of_variant(line.variant) {
+        let label = ctx.label(r, Some(source));
+        match r.analysis(source) {
+            None => out.push((label, None)),
+            Some(sa) => {
+                out.push((label.clone(), Some((&sa.analysis, String::new()))));
+                if let Some(refit) = &sa.refit_analysis {
+                    out.push((label, Some((refit, ", re-simulated with the fit".into()))));
+                }
+            }
+        }
+    }
+    out
+}
+
+fn window_of(ctx: &Context, line: &LineCheck) -> f64 {
+    line.window
+        .or(ctx.case.analysis.search_window)
+        .expect("the loader requires a window for every line check")
+}
+
+/// Whether a line check wants the family's line there or not.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Expect {
+    /// `order`: the line is there, within the bound.
+    Present,
+    /// `absent`: no line of the family is there.
+    Absent,
+}
+
+/// An `order` row's outcome: the line within the bound, and (above the
+/// main lines) a main line within it too.
+fn order_outcome(j: &Judged) -> Option<String> {
+    let main_ok = j.mains.is_empty() || j.mains.iter().any(|(_, s)| *s == Line::Within);
+    match (j.state, main_ok) {
+        (Line::Within, true) => None,
+        (Line::Within, false) => Some("no main line".into()),
+        (state, _) => Some(state.failure()),
+    }
+}
+
+/// An `absent` row's outcome: no significant, unexplained line (or, above
+/// the main lines, no main line present either).
+fn absent_outcome(j: &Judged) -> Option<String> {
+    let main_present = j.mains.is_empty() || j.mains.iter().any(|(_, s)| s.present());
+    match j.state {
+        _ if !(j.state.present() && main_present) => None,
+        Line::Within => Some("present".into()),
+        _ => Some("significant line in the window".into()),
+    }
+}
+
+/// Rows of an `order` or `absent` check.
+pub(super) fn rows(
+    ctx: &Context,
+    line: &LineCheck,
+    expect: Expect,
+    paper: &PaperValues,
+) -> Vec<CheckOutcome> {
+    let opts = crate::replication::runner::analysis_options(ctx.case).diagnosis;
+    let window = window_of(ctx, line);
+    let source = line
+        .speed
+        .unwrap_or_else(|| ctx.case.analysis.speed.first());
+    let prefix = match expect {
+        Expect::Present => "",
+        Expect::Absent => "no ",
+    };
+    let mut out = Vec::new();
+    for (label, analysis) in analyses_of(ctx, line) {
+        let name = |suffix: &str| {
+            format!(
+                "{prefix}{} {}x ({label}{suffix})",
+                line.family.name(),
+                line.k
+            )
+        };
+        let Some((a, suffix)) = analysis else {
+            out.push(no_analysis(name(""), line.kind, source));
+            continue;
+        };
+        let mut o = outcome(name(&suffix), line.kind);
+        o.bound = line.bound;
+        if expect == Expect::Present {
+            o.paper_value = paper_simulated(ctx, line, paper);
+        }
+        o.failure = match (judge(a, line, window, &opts), expect) {
+            (None, Expect::Present) => Some("absent".into()),
+            (None, Expect::Absent) => None,
+            (Some(j), _) => {
+                fill(&mut o, &j, a.spectrum.resolution_orders);
+                match expect {
+                    Expect::Present => order_outcome(&j),
+                    Expect::Absent => absent_outcome(&j),
+                }
+            }
+        };
+        o.passed = o.failure.is_none();
+        if let Some(n) = &line.note {
+            o.evidence = format!("{n}; {}", o.evidence);
+        }
+        out.push(o);
+    }
+    out
+}
+
+/// The paper's printed simulated value of a 1× order, for Sec. 3.3 cases.
+fn paper_simulated(ctx: &Context, line: &LineCheck, paper: &PaperValues) -> Option<f64> {
+    if line.k != 1 || !ctx.case.paper.starts_with("Sec. 3.3") {
+        return None;
+    }
+    let p = &paper.simulated_printed;
+    Some(match line.family {
+        crate::case::Family::Outer => p.outer_order,
+        crate::case::Family::Inner => p.inner_order,
+        crate::case::Family::Roller => p.roller_order,
+    })
+}

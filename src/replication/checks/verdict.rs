@@ -1,0 +1,55 @@
+//! `diagnosis` checks: the analysis's verdict, with the case's level gate.
+
+use super::{no_analysis, outcome, Context};
+use crate::case::{expected_verdict, CheckKind, SpeedSource};
+use crate::model::{FaultKind, Variant};
+use crate::replication::outcome::{CheckOutcome, LevelGate};
+
+pub(super) fn rows(
+    ctx: &Context,
+    kind: CheckKind,
+    variant: Variant,
+    expected: FaultKind,
+    source: SpeedSource,
+) -> Vec<CheckOutcome> {
+    let want = expected_verdict(expected);
+    ctx.of_variant(variant)
+        .map(|r| {
+            let name = format!("verdict ({})", ctx.label(r, Some(source)));
+            let Some(sa) = r.analysis(source) else {
+                return no_analysis(name, kind, source);
+            };
+            let d = &sa.analysis.diagnosis;
+            let band_rms = sa.analysis.evidence.band_rms;
+            let mut o = outcome(name, kind);
+            o.found = band_rms;
+            let gate = match &sa.level_gate {
+                Some(g) => {
+                    o.expected = g.limit_band_rms_m_s2().unwrap_or(f64::NAN);
+                    if let LevelGate::Control { margin_db, .. } = g {
+                        o.bound = *margin_db;
+                    }
+                    format!("level gate: {}", g.describe())
+                }
+                None => "no level gate".into(),
+            };
+            let missing = matches!(sa.level_gate, Some(LevelGate::Missing { .. }));
+            o.passed = d.kind == want && !missing;
+            o.failure = if missing {
+                Some("no healthy control run".into())
+            } else if d.kind != want {
+                Some(format!("verdict `{}`", d.kind.name()))
+            } else {
+                None
+            };
+            o.evidence = format!(
+                "expected `{}`, found `{}` (confidence {:.2}): {}; band level {band_rms:.3e} m/s²; {gate}",
+                want.name(),
+                d.kind.name(),
+                d.confidence,
+                d.reason
+            );
+            o
+        })
+        .collect()
+}
