@@ -17,7 +17,7 @@ use axlebox::case::{load_case, AnalysedChannel, Case, SpeedSource};
 use axlebox::reference::paper_values;
 use axlebox::replication::{
     analysis_options, apply_level_gates, evaluate, simulate_channel, CheckOutcome, Results,
-    RunOutcome, SourcedAnalysis,
+    RunOutcome, RunRole, SourcedAnalysis,
 };
 use axlebox::signal::analyze;
 use axlebox::speed::{SpeedProfile, Tabulated};
@@ -108,6 +108,16 @@ fn run(
     speed: &SpeedProfile,
     orders: &CharacteristicOrders,
 ) -> RunOutcome {
+    run_as(case, record, (speed, orders), RunRole::Other)
+}
+
+/// The same, for a run in `role` (a control keeps its level spectrum).
+fn run_as(
+    case: &Case,
+    record: &Record,
+    (speed, orders): (&SpeedProfile, &CharacteristicOrders),
+    role: RunRole,
+) -> RunOutcome {
     let analysis = analyze(
         &record.x,
         record.fs_hz,
@@ -126,9 +136,9 @@ fn run(
     RunOutcome::new(
         case.simulation.variant,
         1.0,
-        &record.x,
-        record.fs_hz,
+        (&record.x, record.fs_hz),
         vec![sourced],
+        role,
     )
 }
 
@@ -298,7 +308,12 @@ fn the_healthy_control_checked_as_a_fault_case_fails_its_verdict() {
         case(dir.path(), "fault", "outer", gate, verdict),
     ];
     let mut grouped = vec![
-        vec![run(&cases[0], healthy, &healthy.speed, &healthy.orders)],
+        vec![run_as(
+            &cases[0],
+            healthy,
+            (&healthy.speed, &healthy.orders),
+            RunRole::Control,
+        )],
         vec![run(&cases[1], healthy, &healthy.speed, &healthy.orders)],
         vec![run(&cases[2], faulty, &faulty.speed, &faulty.orders)],
     ];

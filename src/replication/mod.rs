@@ -18,7 +18,7 @@ pub use checks::{case_family, evaluate, Results};
 pub use error::ReplicationError;
 pub use level::{apply_level_gates, LevelSpectrum};
 pub use outcome::{
-    CaseOutcome, CheckOutcome, LevelGate, RunOutcome, SourcedAnalysis, SpeedComparison,
+    CaseOutcome, CheckOutcome, LevelGate, RunOutcome, RunRole, SourcedAnalysis, SpeedComparison,
 };
 pub use pages::write_pages;
 pub use rank::spearman;

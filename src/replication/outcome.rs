@@ -106,6 +106,17 @@ pub struct SourcedAnalysis {
     pub level_gate: Option<LevelGate>,
 }
 
+/// What a run is for, as far as its level spectrum goes: only a healthy
+/// control's is read (by the cases it is the control of), and it costs
+/// about 0.1 s per 7.5 s record at 512 kHz, so other runs skip it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunRole {
+    /// Some case's healthy control: its level spectrum is kept.
+    Control,
+    /// Any other run: no level spectrum.
+    Other,
+}
+
 /// One simulated and analysed run of a case.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct RunOutcome {
@@ -122,7 +133,8 @@ pub struct RunOutcome {
     /// One analysis per speed source, in the case's order (never empty).
     pub analyses: Vec<SourcedAnalysis>,
     /// Power spectral density of the analysed channel over the analysed
-    /// span: a control's level in another run's band (not in the JSON).
+    /// span, for a control: its level in another run's band (empty for
+    /// other runs; not in the JSON).
     #[serde(skip)]
     pub level_spectrum: LevelSpectrum,
     /// Waveform, speed and spectrum charts (not in the JSON).
@@ -132,24 +144,24 @@ pub struct RunOutcome {
 
 impl RunOutcome {
     /// A run of `variant` and `fault_size_mm` whose analysed channel `x`
-    /// (at `fs_hz`) was analysed as `analyses` (the first source's span
-    /// sets the level spectrum's); no wall time, no charts.
+    /// (at `fs_hz`) was analysed as `analyses`; a control's level spectrum
+    /// covers the first source's analysed span. No wall time, no charts.
     pub fn new(
         variant: Variant,
         fault_size_mm: f64,
-        x: &[f64],
-        fs_hz: f64,
+        (x, fs_hz): (&[f64], f64),
         analyses: Vec<SourcedAnalysis>,
+        role: RunRole,
     ) -> Self {
         let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
-        let level_spectrum = match analyses.first() {
-            Some(a) => {
+        let level_spectrum = match (role, analyses.first()) {
+            (RunRole::Control, Some(a)) => {
                 let (t0_s, t1_s) = a.analysis.analysed_span_s;
                 let at = |t: f64| ((t * fs_hz).round().max(0.0) as usize).min(x.len());
                 LevelSpectrum::of_span(x, at(t0_s)..at(t1_s).max(at(t0_s)), fs_hz)
             }
-            None => LevelSpectrum::default(),
+            _ => LevelSpectrum::default(),
         };
         Self {
             variant,

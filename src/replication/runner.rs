@@ -6,7 +6,7 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::sync::Mutex;
 
 use super::charts::RunCharts;
-use super::outcome::{RunOutcome, SourcedAnalysis, SpeedComparison};
+use super::outcome::{RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
 use super::schedule::{jobs, Queue, Task};
 use super::speed::{estimate_speed, fault_family};
 use super::ReplicationError;
@@ -70,6 +70,11 @@ pub fn run_all(
         })?;
     let jobs = jobs(&tasks);
     let queue = Queue::new(&jobs);
+    let controls: Vec<&str> = cases
+        .iter()
+        .filter_map(|c| c.analysis.healthy_control.as_ref())
+        .map(|hc| hc.case.as_str())
+        .collect();
     let slots: Vec<Mutex<Option<Result<RunOutcome, ReplicationError>>>> =
         tasks.iter().map(|_| Mutex::new(None)).collect();
     pool.install(|| {
@@ -89,7 +94,7 @@ pub fn run_all(
                     first.fault_size_mm
                 ));
                 let job_tasks: Vec<&Task> = job.tasks.iter().map(|&i| &tasks[i]).collect();
-                let outs = run_job(&job_tasks, &bar);
+                let outs = run_job(&job_tasks, &controls, &bar);
                 bar.finish_and_clear();
                 multi.remove(&bar);
                 overall.inc(job.tasks.len() as u64);
@@ -175,7 +180,11 @@ pub fn analysis_options(case: &Case) -> AnalysisOptions {
 
 /// Simulates the record the `tasks` share once and runs each one's
 /// analysis on it, one after the other (one record in memory).
-fn run_job(tasks: &[&Task], bar: &ProgressBar) -> Vec<Result<RunOutcome, ReplicationError>> {
+fn run_job(
+    tasks: &[&Task],
+    controls: &[&str],
+    bar: &ProgressBar,
+) -> Vec<Result<RunOutcome, ReplicationError>> {
     let started = Instant::now();
     let spec = tasks[0].spec();
     let simulated = simulate_channel(&spec, tasks[0].case.analysis.channel, bar);
@@ -217,12 +226,17 @@ fn run_job(tasks: &[&Task], bar: &ProgressBar) -> Vec<Result<RunOutcome, Replica
                 .zip(firsts)
                 .map(|(task, first)| {
                     first.map(|(first, analysis_s)| {
+                        let role = if controls.contains(&task.case.id.as_str()) {
+                            RunRole::Control
+                        } else {
+                            RunRole::Other
+                        };
                         let mut run = RunOutcome::new(
                             task.variant,
                             task.fault_size_mm,
-                            &x,
-                            sim.spec().fs_hz,
+                            (&x, sim.spec().fs_hz),
                             first.analyses,
+                            role,
                         );
                         run.charts = first.charts;
                         run.wall_s = sim_s + analysis_s;
