@@ -17,11 +17,15 @@ fn report_err(e: crate::report::ReportError) -> ReplicationError {
     ReplicationError::Report(e.to_string())
 }
 
+/// Five decimals, or four significant digits in scientific notation for
+/// levels far from 1 (band RMS of 1e-8 m/s² would read 0.00000).
 fn number(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:.5}")
-    } else {
+    if !v.is_finite() {
         "—".into()
+    } else if v != 0.0 && !(1e-2..1e5).contains(&v.abs()) {
+        format!("{v:.4e}")
+    } else {
+        format!("{v:.5}")
     }
 }
 
@@ -198,6 +202,10 @@ pub fn write_pages(
         );
         page.heading(Heading::Section, "Checks");
         page.results(&rows(o, None)).map_err(report_err)?;
+        page.heading(Heading::Subsection, "What each check read");
+        for c in &o.checks {
+            page.paragraph(&format!("{}: {}", c.name, c.evidence));
+        }
         if let Some(png) = sweep_chart(case, o)? {
             write_png(&dir.join("sweep.png"), &png).map_err(report_err)?;
             page.image_png(
