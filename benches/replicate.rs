@@ -1,4 +1,4 @@
-//! `replicate all` end to end, reports included, on every core: issue 5's
+//! `replicate all` end to end, reports included, on every core: the
 //! target is ≤ 60 s wall on the 2-core build machine. Each sample is one
 //! whole run (50–75 s there, depending on how busy the shared machine is),
 //! so this takes about ten minutes: `cargo bench --bench replicate`. Peak

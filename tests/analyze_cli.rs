@@ -1,5 +1,5 @@
 //! `axlebox analyze` as a black box: a synthetic WAV written here, the JSON
-//! shape of the issue, and one-line errors for bad input.
+//! shape it documents, and one-line errors for bad input.
 
 use assert_cmd::Command;
 use axlebox::bearing::Preset;

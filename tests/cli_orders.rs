@@ -7,7 +7,7 @@ fn axlebox() -> Command {
     Command::cargo_bin("axlebox").unwrap()
 }
 
-/// Eqs. 22–24 by hand for Table 1 agree to the 4th decimal (issue acceptance).
+/// Eqs. 22–24 by hand for Table 1 agree to the 4th decimal.
 const ORDER_TOL: f64 = 1e-4;
 
 #[test]

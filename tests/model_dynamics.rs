@@ -130,7 +130,7 @@ fn equilibrium_at_rest_stays_at_rest() {
     }
 }
 
-/// NOTES "A caveat": healthy max |a| ~3e-4 m/s² vs ~9 m/s² with an outer
+/// docs/paper-notes.md, "A healthy bearing shows BPFO too": healthy max |a| ~3e-4 m/s² vs ~9 m/s² with an outer
 /// fault (paper variant); the fault must raise the level by > 100×.
 #[test]
 fn outer_fault_raises_the_level() {

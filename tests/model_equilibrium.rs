@@ -1,5 +1,5 @@
 //! Static equilibrium of both variants: it converges, the accelerations
-//! vanish, each ring's forces balance, and the roller loads are those NOTES.md
+//! vanish, each ring's forces balance, and the roller loads are those docs/paper-notes.md
 //! reports (~400 N paper; ~19.6 kN with the load through the rollers).
 
 use axlebox::model::{
@@ -118,11 +118,11 @@ fn ring_forces_balance() {
     }
 }
 
-/// NOTES.md: "the rollers carry only ~400 N of the 20,250 N (~2 %)" (paper);
+/// docs/paper-notes.md: the rollers carry only ~400 N of the 20 250 N (~2 %) (paper);
 /// "applying F through the inner rings puts ~19.6 kN through the rollers";
 /// "the energy-consistent [coupling] raises the roller load to ~1.7 kN".
-/// NOTES round to two digits: 2 % agreement.
-const NOTES_REL_TOL: f64 = 0.02;
+/// Those figures are rounded to two digits: 2 % agreement.
+const NOTED_REL_TOL: f64 = 0.02;
 
 #[test]
 fn roller_loads_match_notes() {
@@ -148,8 +148,8 @@ fn roller_loads_match_notes() {
     ];
     for (name, rules, notes_n) in cases {
         let fy = -roller_resultant_n(&at_rest(rules));
-        println!("{name}: |F_y| = {fy:.1} N (NOTES ~{notes_n} N)");
-        assert!((fy / notes_n - 1.0).abs() < NOTES_REL_TOL, "{name}: {fy}");
+        println!("{name}: |F_y| = {fy:.1} N (paper notes ~{notes_n} N)");
+        assert!((fy / notes_n - 1.0).abs() < NOTED_REL_TOL, "{name}: {fy}");
     }
     // The consistent variant carries F and half the shaft weight, less what
     // K1 takes: (F + m_c g/2 − K1|y1|)/cos(α − β).

@@ -1,5 +1,5 @@
 //! Linear modes at the static equilibrium, from the eigenvalues of the
-//! numerically linearised right-hand side: NOTES.md reports ~3.3 kHz,
+//! numerically linearised right-hand side: docs/paper-notes.md gives ~3.3 kHz,
 //! 8.2–8.4 kHz and 15.3 kHz (resonator) for the paper variant.
 
 use axlebox::model::{BearingModel, Fault, ModelParams, Variant};
@@ -24,7 +24,7 @@ fn modes(variant: Variant) -> Vec<axlebox::model::LinearMode> {
     modes
 }
 
-/// NOTES' bands, widened by their rounding ("~3.3", "8.2–8.4", "15.3").
+/// Those bands, widened by their rounding ("~3.3", "8.2–8.4", "15.3").
 #[test]
 fn paper_modes_are_those_notes_report() {
     let f: Vec<f64> = modes(Variant::Paper)

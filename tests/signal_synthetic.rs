@@ -10,7 +10,7 @@ use axlebox::signal::{analyze, Analysis, AnalysisOptions, OrderMethod};
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile};
 use axlebox::synth::{synthesize, ImpulseTrain, Modulation, NoiseLevel, ShaftHarmonic, SynthSpec};
 
-/// The acceptance bound on the main line's order error.
+/// Bound on the main line's order error: 0.1 %, the Eq. 25 cases' bound.
 const ORDER_REL_TOL: f64 = 1e-3;
 
 const FS_HZ: f64 = 25_600.0;
@@ -151,7 +151,7 @@ fn healthy_signal_gives_none() {
     }
 }
 
-/// NOTES.md, last section: after the local z-score a healthy bearing also
+/// docs/paper-notes.md, "A healthy bearing shows BPFO too": after the local z-score a healthy bearing also
 /// shows a BPFO line (rollers passing the load zone modulate the vibration
 /// smoothly). Position and significance alone then say "outer"; the level
 /// gate, given a healthy limit, says "none", while a real fault far above

@@ -178,7 +178,7 @@ fn force_edge_dopri_rejects_and_homes_in_rk4_stays_close() {
     // later stages only (weights 1/6, 2/3, 1/6 at 0, h/2, h): the impulse is
     // off by a·h·|φ − 1/6| or a·h·|φ − 5/6|, at most a·h/3. That velocity
     // error rings on with amplitude (a·h/3)/ω = (ωh/3)·x_static: RK4 is
-    // first order at an edge, as NOTES.md found for the fault edge.
+    // first order at an edge, as docs/paper-notes.md ("Numerics") says of the fault edge.
     let rk4_bound = EDGE_RK4_MARGIN * sys.omega_rad_s * DEFAULT_RK4_STEP_S / 3.0;
     assert!(rk4_err < rk4_bound, "{rk4_err:e} ≥ {rk4_bound:e}");
     assert!(dp_err < EDGE_DOPRI_TOL);

@@ -180,9 +180,9 @@ fn main() -> std::process::ExitCode {
          kurtogram, computed order tracking, constant speed at the manifest rpm, \
          the manifest's bearing orders). Do not edit by hand.\n\n\
          - *env*: the README's peak-to-median score of the file's own fault line in a \
-         plain envelope spectrum (≥ 20: clearly visible). The acceptance requires the \
-         right verdict with the main line within 1 % for every CWRU/MFPT file with \
-         env ≥ 20 (*required*); the rest are reported as they come.\n\
+         plain envelope spectrum (≥ 20: clearly visible). Every CWRU/MFPT file with \
+         env ≥ 20 (*required*) must get the right verdict with the main line within \
+         1 %; the rest are reported as they come.\n\
          - *line*: the expected family's main line (1×, or 2×BSF for a ball fault), its \
          order error against the manifest's theoretical order and its SNR over the \
          local floor.\n\

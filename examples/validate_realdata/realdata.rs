@@ -18,7 +18,8 @@ use axlebox::speed::SpeedProfile;
 /// The README's "clearly visible" mark: env score ≥ 20.
 pub const CLEAR_ENV_SCORE: f64 = 20.0;
 
-/// The acceptance bound on the 1× order error for clearly visible faults.
+/// Bound on the 1× order error for clearly visible faults: 1 %, the 60 s
+/// cases' bound (real bearings slip by 1–2 %, so the windows are wider).
 pub const CLEAR_ORDER_REL_TOL: f64 = 0.01;
 
 /// `../shared/realdata` next to the repository, or `$AXLEBOX_REALDATA`
@@ -69,7 +70,7 @@ impl Outcome {
         Some((k, h.rel_error, h.snr_db))
     }
 
-    /// Whether the case is one the acceptance requires to pass.
+    /// Whether the file must pass (a clearly visible CWRU or MFPT fault).
     pub fn required(&self) -> bool {
         self.case.set != "IMS" && self.case.env.is_some_and(|e| e >= CLEAR_ENV_SCORE)
     }

@@ -23,7 +23,7 @@ pub struct CharacteristicOrders {
     pub bpfi: f64,
     /// Ball (roller) spin order: (D/2d)(1 − r²), Eq. 24 with the sign
     /// corrected (the paper prints "+", which gives 3.030 for its bearing
-    /// instead of its own 2.871; see NOTES.md). A roller defect that strikes
+    /// instead of its own 2.871; see `docs/paper-notes.md`). A roller defect that strikes
     /// both races shows at 2 × BSF.
     pub bsf: f64,
 }

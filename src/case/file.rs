@@ -61,7 +61,7 @@ pub struct AnalysisSpec {
     /// The verdict's level gate from a healthy control run in the same
     /// replication: a fault is named only when the band level exceeds the
     /// control's level in the same band by `margin_db`. Peak positions
-    /// alone cannot tell a fault from health (NOTES.md, last section);
+    /// alone cannot tell a fault from health (`docs/paper-notes.md`, "A healthy bearing shows BPFO too");
     /// level can.
     #[serde(default)]
     pub healthy_control: Option<HealthyControl>,

@@ -5,7 +5,7 @@
 //!
 //! Why not peak position alone: after the local z-score (Eqs. 17–19) a
 //! healthy bearing also shows a line at BPFO, from rollers passing the
-//! load zone (varying compliance; NOTES.md, last section), at nearly the
+//! load zone (varying compliance; `docs/paper-notes.md`), at nearly the
 //! z-scored strength of a fault line; only the absolute level tells them
 //! apart. The verdict therefore needs (1) significance: lines far above
 //! the local noise floor, with lines better explained by shaft orders or
@@ -45,7 +45,7 @@ impl FaultKind {
 
     /// Harmonics k = 1..=this are the family's main lines: a fault shows
     /// at least one of them. For a roller it is 1×BSF or 2×BSF (a defect
-    /// striking both races shows at 2×BSF and not at BSF, NOTES.md "Fault
+    /// striking both races shows at 2×BSF and not at BSF, `docs/paper-notes.md`, "Fault
     /// kinematics"); for the races the fundamental. Higher harmonics alone
     /// are as likely sidebands of something else.
     pub fn main_harmonics(self) -> usize {

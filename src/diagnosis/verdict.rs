@@ -66,7 +66,7 @@ pub fn diagnose(
 ) -> Diagnosis {
     // The main line must itself be significant: the fundamental, or for a
     // roller 1×BSF or 2×BSF (a defect striking both races shows at 2×BSF,
-    // NOTES.md "Fault kinematics"). Higher harmonics alone are as likely
+    // `docs/paper-notes.md`, "Fault kinematics"). Higher harmonics alone are as likely
     // sidebands of something else.
     let qualifies = |f: &FaultFinding| {
         let main_k = f.kind.main_harmonics();

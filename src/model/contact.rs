@@ -223,7 +223,7 @@ pub(crate) fn bearing_forces<const S: usize>(
 mod tests {
     use super::*;
 
-    /// Relative accuracy required of the fast power: the brief asks ~1e-12;
+    /// Relative accuracy required of the fast power: the model needs ~1e-12;
     /// it and both references are a few ulp (≤ ~1e-15) from exact.
     const POW_REL_TOL: f64 = 1e-14;
 

@@ -13,7 +13,7 @@ use super::{ModelError, ModelParams, Side};
 
 /// Angle of the load-zone centre, rad: the bottom of the bearing, θ = 3π/2,
 /// for the paper's sign convention (outer ring pushed up by F, δ from Eq. 6;
-/// NOTES "Fault kinematics").
+/// `docs/paper-notes.md`, "Fault kinematics").
 pub const LOAD_ZONE_CENTRE_RAD: f64 = 3.0 * FRAC_PI_2;
 
 /// Where the fault is.

@@ -2,7 +2,7 @@
 //! Eqs. 1–16), in two named variants.
 //!
 //! - [`ModelParams`]: SI parameters (Tables 1–3); [`ModelParams::crh_axlebox`]
-//!   is the paper's bearing with NOTES' corrections, and
+//!   is the paper's bearing with the corrections of `docs/paper-notes.md`, and
 //!   [`ModelParams::from_bearing_file`] reads the bearing file's tables.
 //! - [`Fault`]: none, outer, inner or roller, with size, bearing and angle.
 //! - [`Variant`]: [`Variant::Paper`] (as published) or

@@ -1,5 +1,5 @@
 //! The paper's CRH axle-box bearing with its rotor and resonator (Tables 1–3),
-//! with the corrections of NOTES.md.
+//! with the corrections of `docs/paper-notes.md`.
 //!
 //! The values are written in the paper's units, as the bearing-file tables,
 //! and converted by the same code that reads a file, so
@@ -24,14 +24,14 @@ pub fn crh_axlebox_tables() -> (
     let rings = RingsTable {
         // Table 1: m1 = 4.63 kg.
         inner_ring_mass_kg: 4.63,
-        // Table 1 prints 6.5 mm; NOTES "Table 1 parameters": a typo for 65 mm
+        // Table 1 prints 6.5 mm; a typo for 65 mm (`docs/paper-notes.md`, "Table 1 parameters")
         // (bore radius of a 130 × 240 mm bearing, consistent with D = 156.25 mm).
         inner_ring_radius_mm: 65.0,
         // Table 1: "total bearing mass" m2 = 30 kg, used as the outer-ring DOF (Eq. 2).
         outer_ring_mass_kg: 30.0,
         // Table 1: R = 120 mm.
         outer_ring_radius_mm: 120.0,
-        // Not in the paper; NOTES: r_g = r0 = d/2 = 13.25 mm (depth 9.44 µm at L0 = 1 mm).
+        // Not in the paper (`docs/paper-notes.md`): r_g = r0 = d/2 = 13.25 mm (depth 9.44 µm at L0 = 1 mm).
         roller_section_radius_mm: 13.25,
         // Table 2: K1 = 3.05e8 N/m, C1 = 7000 N·s/m.
         inner_ring_stiffness_n_per_m: 3.05e8,
@@ -45,12 +45,12 @@ pub fn crh_axlebox_tables() -> (
         shaft_mass_kg: 274.0,
         shaft_stiffness_n_per_m: 1.48e7,
         shaft_damping_n_s_per_m: 2.0e6,
-        // Table 2: e = 1e-5 mm (= 1e-8 m; NOTES: ~0.12 N at 2000 rpm, negligible).
+        // Table 2: e = 1e-5 mm (= 1e-8 m: ~0.12 N at 2000 rpm, negligible).
         shaft_eccentricity_mm: 1.0e-5,
     };
     let resonator = ResonatorTable {
         // Table 3: m_b = 1 kg, K_b = 8.8826e9 N/m, C_b = 9424.8 N·s/m
-        // (15.0 kHz, damping ratio 0.050, NOTES).
+        // (15.0 kHz, damping ratio 0.050).
         resonator_mass_kg: 1.0,
         resonator_stiffness_n_per_m: 8.8826e9,
         resonator_damping_n_s_per_m: 9424.8,
@@ -58,7 +58,7 @@ pub fn crh_axlebox_tables() -> (
     let contact = ContactTable {
         // Table 2: K_t = 1.55e10 (printed "N/m"; with n = 10/9, Eq. 7, the unit is N/m^(10/9)).
         contact_stiffness_n_per_m_10_9: 1.55e10,
-        // Not in the paper; NOTES: c0 = 0 is effectively forced in the literal
+        // Not in the paper (`docs/paper-notes.md`): c0 = 0 is effectively forced in the literal
         // model (c0 ≥ 1.37 µm removes all contact).
         radial_clearance_mm: 0.0,
         // Table 1: β = 1.7°.
@@ -74,7 +74,7 @@ pub fn crh_axlebox_tables() -> (
 }
 
 impl ModelParams {
-    /// The `crh-axlebox` preset: Tables 1–3 with NOTES' corrections. Geometry
+    /// The `crh-axlebox` preset: Tables 1–3 with the corrections of `docs/paper-notes.md`. Geometry
     /// (Table 1: N0 = 17, d = 26.5 mm, D = 156.25 mm, α = 10°) comes from
     /// [`Preset::CrhAxlebox`].
     pub fn crh_axlebox() -> Self {

@@ -2,7 +2,7 @@
 //!
 //! [`Variant::Paper`] is Eqs. 1–16 as published, with only plain typos
 //! corrected; [`Variant::Consistent`] is the physically consistent reading of
-//! NOTES.md. They differ in exactly four places, each a [`ModelRules`] field,
+//! `docs/paper-notes.md`. They differ in exactly four places, each a [`ModelRules`] field,
 //! so a run can also mix them (e.g. to see what one change alone does).
 //! `docs/model.md` lists every difference with its equation number.
 

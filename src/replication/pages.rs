@@ -193,7 +193,7 @@ pub fn write_pages(
         }
         page.paragraph(
             "Gated checks must hold for the run to pass; claims are statements of the paper (or of \
-             NOTES.md) reported as reproduced (pass) or not reproduced (skipped), never gating. \
+             `docs/paper-notes.md`) reported as reproduced (pass) or not reproduced (skipped), never gating. \
              Theory orders are Eqs. 22-24 from Table 1 with Eq. 24's sign corrected; \
              'paper' is the value the paper prints. An order check searches its line on its own \
              around k x theory in the window shown; it passes only when the line is significant \

@@ -8,10 +8,10 @@ use crate::speed::SpeedProfile;
 use crate::tracker::{track, Family, TrackerOptions};
 
 /// The scored span: rows where the true speed exceeds this fraction of its
-/// maximum (issue acceptance: "above 20 % of its maximum")…
+/// maximum (where any speed is worth scoring)…
 pub const SCORED_MIN_SPEED_FRACTION: f64 = 0.2;
-/// …with this fraction of the record cut at each end (issue acceptance:
-/// "first and last 5 % excluded"), where any tracker's frames are partial.
+/// …with this fraction of the record cut at each end, where any tracker's
+/// frames are partial.
 pub const SCORED_EDGE_FRACTION: f64 = 0.05;
 
 /// An estimated speed and how it compares with the truth.
@@ -51,7 +51,7 @@ pub fn scored_rel_rms(time_s: &[f64], a: &[f64], truth: &[f64], duration_s: f64)
 /// of each other (a BPFI comb at speed s is a 2×BSF comb at 1.731 s), so
 /// the record alone does not fix the speed (`docs/validation_speed.md`).
 /// The roller family is the line the variant produces: BSF under the
-/// paper's literal rule, 2×BSF with physical kinematics (NOTES).
+/// paper's literal rule, 2×BSF with physical kinematics (`docs/paper-notes.md`).
 pub fn fault_family(kind: FaultKind, variant: Variant) -> Option<Family> {
     match (kind, variant) {
         (FaultKind::None, _) => None,

@@ -5,7 +5,7 @@
 //! w0(t) =  ⎨ 1600 + 400 sin(π (t − 2.5))  2.5 < t ≤ 5
 //!          ⎩ 4800 − 640 t                 5   < t ≤ 7.5
 //! ```
-//! Eq. 25 is in rpm, not rad/s (NOTES.md, "Units and inputs"). It leaves
+//! Eq. 25 is in rpm, not rad/s (`docs/paper-notes.md`, "Units and inputs"). It leaves
 //! 0 ≤ t ≤ 0.2 s undefined, which we hold at zero speed, and jumps from 2000
 //! to 1600 rpm at t = 5 s (sin 2.5π = 1): the literal variant keeps the jump;
 //! the continuous variant uses sin(0.8π (t − 2.5)), which is back at 1600 rpm

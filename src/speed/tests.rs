@@ -58,7 +58,7 @@ fn eq25_literal_values_angle_and_jump() {
     assert!(p.speed_rpm(7.5).abs() < 1e-9);
     check_angle(&p, &[0.0, 0.2, 2.5, 5.0, 7.5, 8.0]);
     check_accel(&p, &[1.0, 3.3, 4.1, 6.0]);
-    // NOTES.md: about 135 revolutions in the rpm reading.
+    // docs/paper-notes.md: about 135 revolutions in the rpm reading.
     assert_relative_eq!(
         p.revolutions(7.5),
         (1987.2 + 4000.0 + 400.0 / std::f64::consts::PI + 2000.0) / 60.0,
