@@ -22,6 +22,8 @@
 
 use rustfft::num_complex::Complex;
 
+use crate::solver::CodePath;
+
 mod level_one;
 use level_one::level_one;
 
@@ -74,13 +76,15 @@ impl Kurtogram {
     }
 }
 
+/// The two half-band filters, and the code path their splits run on.
 struct Bank {
     lo: Vec<Complex<f64>>,
     hi: Vec<Complex<f64>>,
+    path: CodePath,
 }
 
 impl Bank {
-    fn new() -> Self {
+    fn new(path: CodePath) -> Self {
         // Cutoff r/8 (0.25 of Nyquist): modulated to r/8 and 3r/8 the two
         // filters meet at −6 dB at r/4 and cover [0, r/2] between them.
         let proto = prototype_lowpass(PROTOTYPE_TAPS, 0.25);
@@ -101,6 +105,7 @@ impl Bank {
         Self {
             lo: reversed(modulate(0.125)),
             hi: reversed(modulate(0.375)),
+            path,
         }
     }
 }
@@ -130,72 +135,67 @@ const BLOCK: usize = 4;
 
 /// Filters by `h` and keeps every second output (valid part only); the
 /// upper child is shifted down by a quarter of the input rate. `h` is
-/// stored time-reversed, so each output is a forward dot product.
-fn split(input: &[Complex<f64>], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU reports AVX2.
-        return unsafe { split_avx2(input, h_rev, shift, out) };
-    }
-    split_with(input, h_rev, shift, out, complex_term);
-}
-
-/// The first split of the real input: real samples times complex taps.
-fn split_real(input: &[f64], h_rev: &[Complex<f64>], shift: bool, out: &mut Vec<Complex<f64>>) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU reports AVX2.
-        return unsafe { split_real_avx2(input, h_rev, shift, out) };
-    }
-    split_with(input, h_rev, shift, out, real_term);
-}
-
-/// [`split`] compiled for AVX2: the same operations on wider vectors
-/// (element-wise, no fused multiply-add), so the same bits.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn split_avx2(
-    input: &[Complex<f64>],
-    h_rev: &[Complex<f64>],
-    shift: bool,
-    out: &mut Vec<Complex<f64>>,
-) {
-    split_with(input, h_rev, shift, out, complex_term);
-}
-
-/// [`split_real`] compiled for AVX2, as [`split_avx2`].
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn split_real_avx2(
-    input: &[f64],
-    h_rev: &[Complex<f64>],
-    shift: bool,
-    out: &mut Vec<Complex<f64>>,
-) {
-    split_with(input, h_rev, shift, out, real_term);
-}
-
-/// One tap's contribution (re, im) to a split output, complex input.
-#[inline(always)]
-fn complex_term(hk: &Complex<f64>, xk: &Complex<f64>) -> (f64, f64) {
-    (hk.re * xk.re - hk.im * xk.im, hk.re * xk.im + hk.im * xk.re)
-}
-
-/// One tap's contribution to a split output, real input.
-#[inline(always)]
-fn real_term(hk: &Complex<f64>, &xk: &f64) -> (f64, f64) {
-    (hk.re * xk, hk.im * xk)
-}
-
-/// The split loop for either input type: `term` is one tap's contribution
-/// (re, im) to an output.
-#[inline(always)]
-fn split_with<T>(
+/// stored time-reversed, so each output is a forward dot product. The
+/// input is a complex band, or the real record for the first split (real
+/// samples times complex taps).
+fn split<T: Sample>(
+    path: CodePath,
     input: &[T],
     h_rev: &[Complex<f64>],
     shift: bool,
     out: &mut Vec<Complex<f64>>,
-    term: fn(&Complex<f64>, &T) -> (f64, f64),
+) {
+    match path {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
+        CodePath::Avx2(_) => unsafe { split_avx2(input, h_rev, shift, out) },
+        CodePath::Portable => split_with(input, h_rev, shift, out),
+    }
+}
+
+/// [`split`] compiled for AVX2: the same operations on wider vectors
+/// (element-wise, no fused multiply-add), so the same bits.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn split_avx2<T: Sample>(
+    input: &[T],
+    h_rev: &[Complex<f64>],
+    shift: bool,
+    out: &mut Vec<Complex<f64>>,
+) {
+    split_with(input, h_rev, shift, out);
+}
+
+/// A sample type a split filters.
+trait Sample {
+    /// One tap's contribution (re, im) to a split output.
+    fn term(hk: &Complex<f64>, xk: &Self) -> (f64, f64);
+}
+
+impl Sample for Complex<f64> {
+    #[inline(always)]
+    fn term(hk: &Complex<f64>, xk: &Self) -> (f64, f64) {
+        (hk.re * xk.re - hk.im * xk.im, hk.re * xk.im + hk.im * xk.re)
+    }
+}
+
+impl Sample for f64 {
+    #[inline(always)]
+    fn term(hk: &Complex<f64>, &xk: &Self) -> (f64, f64) {
+        (hk.re * xk, hk.im * xk)
+    }
+}
+
+/// The split loop for either input type.
+#[inline(always)]
+fn split_with<T: Sample>(
+    input: &[T],
+    h_rev: &[Complex<f64>],
+    shift: bool,
+    out: &mut Vec<Complex<f64>>,
 ) {
     out.clear();
     let l = h_rev.len();
@@ -212,7 +212,7 @@ fn split_with<T>(
         let (mut re, mut im) = ([0.0; BLOCK], [0.0; BLOCK]);
         for (k, hk) in h_rev.iter().enumerate() {
             for j in 0..BLOCK {
-                let (r, i) = term(hk, &span[2 * j + k]);
+                let (r, i) = T::term(hk, &span[2 * j + k]);
                 re[j] += r;
                 im[j] += i;
             }
@@ -227,7 +227,7 @@ fn split_with<T>(
         let window = &input[2 * m..2 * m + l];
         let (mut re, mut im) = (0.0, 0.0);
         for (hk, xk) in h_rev.iter().zip(window) {
-            let (r, i) = term(hk, xk);
+            let (r, i) = T::term(hk, xk);
             re += r;
             im += i;
         }
@@ -276,7 +276,7 @@ fn descend(
     }
     for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
         let mut c = Vec::with_capacity(node.len() / 2 + 1);
-        split(node, h, shift, &mut c);
+        split(bank.path, node, h, shift, &mut c);
         let i = 2 * index + child;
         out[level - 1][i] = complex_kurtosis(&c);
         descend(&c, level + 1, i, bank, last, out);
@@ -285,6 +285,12 @@ fn descend(
 
 /// Computes the kurtogram of `x` sampled at `fs_hz`.
 pub fn fast_kurtogram(x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogram {
+    kurtogram_on(CodePath::fastest(), x, fs_hz, limits)
+}
+
+/// [`fast_kurtogram`] on the code path `path` (every path gives the same
+/// bits).
+fn kurtogram_on(path: CodePath, x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogram {
     // Deepest level: bands no narrower than allowed and nodes long enough.
     let mut last = 1usize;
     while last < limits.max_level {
@@ -295,7 +301,7 @@ pub fn fast_kurtogram(x: &[f64], fs_hz: f64, limits: KurtogramLimits) -> Kurtogr
         }
         last += 1;
     }
-    let bank = Bank::new();
+    let bank = Bank::new(path);
     let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
     // Level 1 from the real record directly (half the multiplications);
     // the children's kurtosis removes their own means.

@@ -52,8 +52,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// [`sin_cos`] of `L` angles at once, the same bits lane by lane.
 ///
 /// Written as lane-wise loops with no branch inside a lane, so that a
-/// caller compiled for AVX-512 or AVX2 gets vector instructions: the
-/// quadrant comes from
+/// caller compiled for AVX2 (the AVX2 copies of the right-hand side and of
+/// the sample batch, [`crate::solver::CodePath`]) gets vector
+/// instructions: the quadrant comes from
 /// `trunc` (exactly the integer [`sin_cos`] casts to, as an f64) and its
 /// residue mod 4 from `floor`, and the quadrant's swap and signs are
 /// selects. Lanes [`sin_cos`] would hand to libm (NaN, |x| > 1e5 rad) are

@@ -13,14 +13,15 @@
 
 use rustfft::num_complex::Complex;
 
-use super::{descend, kurtosis_of_sums, split, split_real, Bank};
+use super::{descend, kurtosis_of_sums, split, Bank};
+use crate::solver::CodePath;
 
 /// Node samples per chunk: a multiple of 4, so every chunk starts on an
 /// even sample of the node and of its children (the upper filters' (−1)ⁿ
 /// shift counts from the chunk start).
 const CHUNK: usize = 1 << 15;
 
-/// Computes `kurtosis[0][child]` (the node `split_real(x, h, shift)`) and
+/// Computes `kurtosis[0][child]` (the node `split(x, h, shift)`) and
 /// every level below it.
 pub(super) fn level_one(
     x: &[f64],
@@ -43,7 +44,7 @@ pub(super) fn level_one(
         return;
     }
     let n = n_node as f64;
-    let mut chunks = Chunks::new(x, h, shift, n_node);
+    let mut chunks = Chunks::new(bank.path, x, h, shift, n_node);
     let mut part = Vec::new();
     let descending = last >= 2;
     // The children's length when split from the whole node.
@@ -55,7 +56,7 @@ pub(super) fn level_one(
     chunks.for_each(|core, node| {
         sum = core.iter().fold(sum, |acc, v| acc + v);
         if descending {
-            chunks_child(node, &bank.lo, false, &mut part, &mut lower);
+            chunks_child(bank, node, &bank.lo, false, &mut part, &mut lower);
         }
     });
     let mean = sum / n;
@@ -73,7 +74,7 @@ pub(super) fn level_one(
             m4 += p * p;
         }
         if descending {
-            chunks_child(node, &bank.hi, true, &mut part, &mut upper);
+            chunks_child(bank, node, &bank.hi, true, &mut part, &mut upper);
         }
     });
     kurtosis[0][child] = kurtosis_of_sums(m2, m4, n);
@@ -97,13 +98,14 @@ fn finish_child(
 /// Appends the child outputs a chunk (with its tail) determines, by way of
 /// the scratch `part`.
 fn chunks_child(
+    bank: &Bank,
     node: &[Complex<f64>],
     h: &[Complex<f64>],
     shift: bool,
     part: &mut Vec<Complex<f64>>,
     child: &mut Vec<Complex<f64>>,
 ) {
-    split(node, h, shift, part);
+    split(bank.path, node, h, shift, part);
     child.extend_from_slice(part);
 }
 
@@ -111,6 +113,7 @@ fn chunks_child(
 /// L − 2 samples after it (while the node lasts), which the children's
 /// outputs `[a/2, b/2)` also read.
 struct Chunks<'a> {
+    path: CodePath,
     x: &'a [f64],
     h: &'a [Complex<f64>],
     shift: bool,
@@ -119,8 +122,15 @@ struct Chunks<'a> {
 }
 
 impl<'a> Chunks<'a> {
-    fn new(x: &'a [f64], h: &'a [Complex<f64>], shift: bool, n_node: usize) -> Self {
+    fn new(
+        path: CodePath,
+        x: &'a [f64],
+        h: &'a [Complex<f64>],
+        shift: bool,
+        n_node: usize,
+    ) -> Self {
         Self {
+            path,
             x,
             h,
             shift,
@@ -137,7 +147,8 @@ impl<'a> Chunks<'a> {
             let b = (a + CHUNK).min(self.n_node);
             let end = (b + l - 2).min(self.n_node);
             // Node samples [a, end) from inputs [2a, 2(end − 1) + l).
-            split_real(
+            split(
+                self.path,
                 &self.x[2 * a..2 * (end - 1) + l],
                 self.h,
                 self.shift,

@@ -1,7 +1,7 @@
 //! Tests of the fast kurtogram: the blocked split against the obvious
-//! loop, the band of ringing impacts found anywhere in the spectrum, the
-//! streamed first level against whole nodes, and white noise's near-zero
-//! kurtosis.
+//! loop on every code path, the same kurtogram on every code path, the
+//! band of ringing impacts found anywhere in the spectrum, the streamed
+//! first level against whole nodes, and white noise's near-zero kurtosis.
 
 use super::*;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -32,8 +32,15 @@ fn split_one_at_a_time(
 
 #[test]
 fn blocked_split_has_the_bits_of_one_output_at_a_time() {
+    for path in CodePath::available() {
+        blocked_split_matches_on(path);
+    }
+}
+
+fn blocked_split_matches_on(path: CodePath) {
+    let name = path.name();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-    let bank = Bank::new();
+    let bank = Bank::new(path);
     // Lengths around whole blocks and below one filter.
     for n in [0, 5, 16, 17, 18, 23, 24, 25, 31, 1000, 1001, 1003] {
         let x: Vec<Complex<f64>> = (0..n)
@@ -42,16 +49,16 @@ fn blocked_split_has_the_bits_of_one_output_at_a_time() {
         let real: Vec<f64> = x.iter().map(|c| c.re).collect();
         for (h, shift) in [(&bank.lo, false), (&bank.hi, true)] {
             let mut out = Vec::new();
-            split(&x, h, shift, &mut out);
-            assert_eq!(out, split_one_at_a_time(&x, h, shift), "n = {n}");
-            split_real(&real, h, shift, &mut out);
+            split(path, &x, h, shift, &mut out);
+            assert_eq!(out, split_one_at_a_time(&x, h, shift), "{name}, n = {n}");
+            split(path, &real, h, shift, &mut out);
             let as_complex: Vec<Complex<f64>> =
                 real.iter().map(|&v| Complex::new(v, 0.0)).collect();
             let expected: Vec<Complex<f64>> = split_one_at_a_time(&as_complex, h, shift);
             for (a, b) in out.iter().zip(&expected) {
                 // x·im = 0 adds exact zeros in the complex form, except
                 // that −0 + 0 is +0: compare values, not bits, here.
-                assert!(a.re == b.re && a.im == b.im, "n = {n}: {a} vs {b}");
+                assert!(a.re == b.re && a.im == b.im, "{name}, n = {n}: {a} vs {b}");
             }
             assert_eq!(out.len(), expected.len());
         }
@@ -108,13 +115,40 @@ fn finds_the_band_of_ringing_impacts_anywhere_in_the_spectrum() {
     }
 }
 
+#[test]
+fn every_code_path_gives_the_portable_kurtogram_bit_for_bit() {
+    let paths = CodePath::available();
+    if paths.len() == 1 {
+        eprintln!("only the portable path ran: this CPU has no AVX2");
+    }
+    let limits = KurtogramLimits {
+        min_bandwidth_hz: 1.0,
+        max_level: 6,
+    };
+    // A length that leaves ragged ends at every level.
+    let x = ringing_impacts(6_300.0, 20_000.0, 150_001, 11);
+    let reference = kurtogram_on(CodePath::Portable, &x, 20_000.0, limits);
+    for &path in &paths[1..] {
+        let found = kurtogram_on(path, &x, 20_000.0, limits);
+        assert_eq!(found.best, reference.best, "{}", path.name());
+        for (a, b) in found
+            .kurtosis
+            .iter()
+            .flatten()
+            .zip(reference.kurtosis.iter().flatten())
+        {
+            assert_eq!(a.to_bits(), b.to_bits(), "{}", path.name());
+        }
+    }
+}
+
 /// The whole-node computation the streamed first level replaces.
 fn whole_node_kurtogram(x: &[f64], last: usize) -> Vec<Vec<f64>> {
-    let bank = Bank::new();
+    let bank = Bank::new(CodePath::fastest());
     let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
     for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
         let mut c = Vec::new();
-        split_real(x, h, shift, &mut c);
+        split(bank.path, x, h, shift, &mut c);
         kurtosis[0][child] = complex_kurtosis(&c);
         descend(&c, 2, child, &bank, last, &mut kurtosis);
     }
