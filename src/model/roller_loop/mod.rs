@@ -19,7 +19,8 @@
 //! that the rollers' chunks straddle.
 //!
 //! On a CPU with AVX2 ([`CodePath`]) the passes use 256-bit vectors
-//! (`avx2.rs`); elsewhere the same operations run lane by lane
+//! (`avx2.rs`, written with `pulp`'s safe vector operations); elsewhere
+//! the same operations run lane by lane
 //! ([`RollerSet::forces_portable`], the reference every fast path is
 //! tested against). Every path does the same IEEE operations in the same
 //! order: packed entry k goes to lane k mod 8 of its bearing's
@@ -207,8 +208,7 @@ impl RollerSet {
         const { assert!(S >= 1 && S <= MAX_SIDES) };
         match self.path {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
-            CodePath::Avx2(_) => unsafe { avx2::forces(self, load) },
+            CodePath::Avx2(cpu) => avx2::forces(cpu.simd(), self, load),
             CodePath::Portable => self.forces_portable(load),
         }
     }
@@ -225,8 +225,7 @@ impl RollerSet {
         const { assert!(S >= 1 && S <= MAX_SIDES) };
         match path {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: a `CodePath::Avx2` exists only on a CPU with AVX2.
-            CodePath::Avx2(_) => unsafe { avx2::forces_inline(self, load) },
+            CodePath::Avx2(cpu) => avx2::forces_inline(cpu.simd(), self, load),
             CodePath::Portable => self.forces_portable(load),
         }
     }
@@ -311,6 +310,28 @@ impl Pack {
     #[inline(always)]
     unsafe fn read(&mut self, k: usize) -> [f64; 3] {
         [0, 1, 2].map(|q| self.ptr(q, k).read())
+    }
+
+    /// Writes entries `k`..`k` + 4 of list `q`.
+    ///
+    /// # Safety
+    /// `k` + 4 ≤ [`PACK_LEN`].
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub unsafe fn store4(&mut self, q: usize, k: usize, v: [f64; 4]) {
+        debug_assert!(k + 4 <= PACK_LEN);
+        self.ptr(q, k).cast::<[f64; 4]>().write_unaligned(v);
+    }
+
+    /// Entries `k`..`k` + 4 of list `q`.
+    ///
+    /// # Safety
+    /// `k` + 4 ≤ [`PACK_LEN`], and the entries must have been written.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub unsafe fn load4(&mut self, q: usize, k: usize) -> [f64; 4] {
+        debug_assert!(k + 4 <= PACK_LEN);
+        self.ptr(q, k).cast::<[f64; 4]>().read_unaligned()
     }
 
     /// Zeros the [`LANES`] entries after the last one.
