@@ -257,7 +257,8 @@ fn machine() -> String {
     s
 }
 
-/// The checkout's commit, with `+changes` when the tree is not clean.
+/// The last commit that changed `src/` (the tracker measured), with a
+/// note when `src/` has changes not committed.
 fn commit(repo: &Path) -> String {
     let git = |args: &[&str]| {
         std::process::Command::new("git")
@@ -269,7 +270,7 @@ fn commit(repo: &Path) -> String {
             .filter(|o| o.status.success())
             .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
-    let Some(head) = git(&["rev-parse", "--short", "HEAD"]) else {
+    let Some(head) = git(&["log", "-1", "--format=%h", "--", "src"]) else {
         return "unknown".into();
     };
     match git(&["status", "--porcelain", "--untracked-files=no", "--", "src"]) {

@@ -23,7 +23,7 @@ use indicatif::ProgressBar;
 use crate::realdata;
 use crate::score::TruthCurve;
 
-/// Rate of the acceptance's second set of Eq. 25 records, Hz: the rig's.
+/// Rate of the second set of Eq. 25 fault records, Hz: the rig's (Sec. 4.1).
 const LOW_RATE_HZ: f64 = 51_200.0;
 /// Their noise: 0 dB, amplitude following the speed (the 60 s cases' site
 /// noise, Sec. 4.2).

@@ -9,6 +9,10 @@ use axlebox::tracker::Family;
 use crate::records::{Record, RecordPlan};
 use crate::score::{SpeedScore, JUMP_EXCLUSION_S, SCORED_EDGE_FRACTION, SCORED_MIN_SPEED_FRACTION};
 
+/// Errors at or below this are shown in bold: the 1 % bound the Eq. 25
+/// records and the 60 s cases are held to.
+const SPEED_BOUND: f64 = 0.01;
+
 /// The `fault given` key of a run (also the column of `rota.csv`).
 pub fn family_key(f: Option<Family>) -> &'static str {
     match f {
@@ -166,7 +170,7 @@ pub fn markdown(rows: &[ResultRow], rota: Option<&RotaTable>, c: &Conditions) ->
          ({:.0} % cut at each end), true speed above {:.0} % of the top speed, farther \
          than {:.0} ms from a speed jump; error = √(Σ(estimate − truth)² / Σ truth²) \
          over them; *confident* = share of them flagged confident. Wall time: the \
-         `track` call alone, one thread. axlebox {}, {}, load average {}.\n",
+         `track` call alone, one thread. axlebox `src/` at {}; {}, load average {}.\n",
         100.0 * SCORED_EDGE_FRACTION,
         100.0 * SCORED_MIN_SPEED_FRACTION,
         1000.0 * JUMP_EXCLUSION_S,
@@ -229,8 +233,10 @@ pub fn markdown(rows: &[ResultRow], rota: Option<&RotaTable>, c: &Conditions) ->
     let _ = writeln!(
         s,
         "ROTA figures from `docs/validation_speed/rota.csv` ({}); same records, same \
-         scored rows. Bold: the smaller error.\n",
-        rota.header.join("; ")
+         scored rows (ROTA's frames, 20 per second). ROTA *confident*: not `at_bound` \
+         and `confidence` > 0 (`rota_speed.py` says why). Bold: within the {:.0} % bound.\n",
+        rota.header.join("; "),
+        100.0 * SPEED_BOUND
     );
     s.push_str(
         "| record | fault given | axlebox error | axlebox confident | axlebox s | ROTA error | ROTA confident | ROTA s |\n\
@@ -239,26 +245,19 @@ pub fn markdown(rows: &[ResultRow], rota: Option<&RotaTable>, c: &Conditions) ->
     for r in rows {
         let ours = r.outcome.as_ref().ok();
         let theirs = rota.rows.get(&(r.record.clone(), r.fault.to_string()));
-        let (a, b) = (
-            ours.map_or(f64::NAN, |(sc, _)| sc.rel_rms),
-            match theirs {
-                Some(Ok(v)) => v.0,
-                _ => f64::NAN,
-            },
-        );
-        let bold = |v: f64, other: f64| {
-            let t = pct(v);
-            if v.is_finite() && (!other.is_finite() || v < other) {
-                format!("**{t}**")
+        let a = ours.map_or(f64::NAN, |(sc, _)| sc.rel_rms);
+        let bold = |v: f64| {
+            if v <= SPEED_BOUND {
+                format!("**{}**", pct(v))
             } else {
-                t
+                pct(v)
             }
         };
         let (ours_conf, ours_wall) = ours.map_or(("–".into(), "–".into()), |(sc, w)| {
             (share(sc.confident_share), format!("{w:.2}"))
         });
         let (rota_err, rota_conf, rota_wall) = match theirs {
-            Some(Ok(v)) => (bold(v.0, a), share(v.1), format!("{:.2}", v.3)),
+            Some(Ok(v)) => (bold(v.0), share(v.1), format!("{:.2}", v.3)),
             Some(Err(e)) => (format!("error: {e}"), "–".into(), "–".into()),
             None => ("not run".into(), "–".into(), "–".into()),
         };
@@ -267,7 +266,7 @@ pub fn markdown(rows: &[ResultRow], rota: Option<&RotaTable>, c: &Conditions) ->
             "| {} | {} | {} | {ours_conf} | {ours_wall} | {rota_err} | {rota_conf} | {rota_wall} |",
             r.record,
             family_label(r.fault),
-            bold(a, b),
+            bold(a),
         );
     }
     s.push('\n');
