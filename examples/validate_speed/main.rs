@@ -9,6 +9,11 @@
 //!
 //! `cargo run --release --example validate_speed`
 //!
+//! Besides the records, `target/validate_speed/` gets `records.csv` (what
+//! the script reads), each axlebox track (`tracks/`) and its scores
+//! (`axlebox.csv`), which the script scores again by its own
+//! implementation of the rule and compares.
+//!
 //! Prints the generated markdown and writes it between the markers of
 //! `docs/validation_speed.md`. With an argument, only the records whose
 //! name contains it are run, and the markdown is printed only (nothing is
@@ -79,8 +84,10 @@ fn main() -> ExitCode {
     let mut list = String::from(
         "record,wav,channel,truth_channel,reference_rpm,fs_hz,duration_s,family,family_order,band_lo_hz,band_hi_hz\n",
     );
+    let mut scores =
+        String::from("record,fault_given,track,rows,rel_rms,confident_share,rel_rms_confident\n");
     for plan in &plans {
-        match run_record(plan, &out_dir, &repo, &mut rows) {
+        match run_record(plan, &out_dir, &repo, &mut rows, &mut scores) {
             Ok(line) => list.push_str(&line),
             Err(e) => {
                 eprintln!("validate_speed: {}: {e}", plan.name);
@@ -104,7 +111,9 @@ fn main() -> ExitCode {
     if filter.is_some() {
         return ExitCode::SUCCESS;
     }
-    if let Err(e) = write_file(&out_dir.join("records.csv"), &list) {
+    if let Err(e) = write_file(&out_dir.join("records.csv"), &list)
+        .and_then(|()| write_file(&out_dir.join("axlebox.csv"), &scores))
+    {
         eprintln!("validate_speed: {e}");
         return ExitCode::from(1);
     }
@@ -128,6 +137,7 @@ fn run_record(
     out_dir: &Path,
     repo: &Path,
     rows: &mut Vec<ResultRow>,
+    scores: &mut String,
 ) -> Result<String, String> {
     let rec = records::load(plan, out_dir, repo)?;
     let duration_s = rec.samples.len() as f64 / rec.fs_hz;
@@ -151,6 +161,25 @@ fn run_record(
                     &confident,
                     &rec.truth,
                     duration_s,
+                );
+                let path = write_track(
+                    out_dir,
+                    &plan.name,
+                    known,
+                    &est.time_s,
+                    &est.speed_rpm,
+                    &confident,
+                )?;
+                let _ = writeln!(
+                    scores,
+                    "{},{},{},{},{},{},{}",
+                    plan.name,
+                    family_key(known),
+                    path.strip_prefix(repo).unwrap_or(&path).display(),
+                    s.rows,
+                    s.rel_rms,
+                    s.confident_share,
+                    s.rel_rms_confident
                 );
                 Ok((s, wall_s))
             }
@@ -203,6 +232,32 @@ fn run_record(
         band.0,
         band.1
     ))
+}
+
+/// Writes a track as `tracks/<record>__<fault given>.csv` under
+/// `out_dir` (`time_s,speed_rpm,confident`, full precision), for the
+/// comparison script's check that its scoring rule gives the same scores.
+fn write_track(
+    out_dir: &Path,
+    record: &str,
+    known: Option<Family>,
+    time_s: &[f64],
+    speed_rpm: &[f64],
+    confident: &[bool],
+) -> Result<PathBuf, String> {
+    let dir = out_dir.join("tracks");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join(format!(
+        "{}__{}.csv",
+        record.replace(' ', "_"),
+        family_key(known)
+    ));
+    let mut text = String::from("time_s,speed_rpm,confident\n");
+    for ((t, v), c) in time_s.iter().zip(speed_rpm).zip(confident) {
+        let _ = writeln!(text, "{t},{v},{}", u8::from(*c));
+    }
+    write_file(&path, &text)?;
+    Ok(path)
 }
 
 /// Replaces the block between [`BEGIN`] and [`END`] in `doc`.
