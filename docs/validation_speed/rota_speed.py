@@ -30,7 +30,7 @@ A frame counts as confident when ROTA does not flag it `at_bound` (its
 "must not be trusted") and its `confidence` is above 0 (no candidate more
 than 5 % away scores as well as the choice). ROTA's confidence is graded,
 not a flag, and has no stated threshold: on CWRU records it tracks within
-0.1 %, its median confidence is 0.05-0.23, so the axlebox tracker's 0.5
+0.15 %, its median confidence is 0.05-0.23, so the axlebox tracker's 0.5
 would call ROTA confident almost nowhere. Wall time: the envelope (when used) and
 `rpm_from_ridge`, one thread (BLAS/FFT thread pools limited to 1 below).
 """
