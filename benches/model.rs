@@ -10,11 +10,12 @@
 use std::hint::black_box;
 use std::path::Path;
 
+use axlebox::bearing::Family;
 use axlebox::case::load_case;
 
 use axlebox::model::{
-    pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, FaultKind, ModelParams,
-    SampledBearings, Variant,
+    pow_10_9, pow_10_9_cbrt, pow_10_9_powf, BearingModel, Fault, ModelParams, SampledBearings,
+    Variant,
 };
 use axlebox::solver::{integrate_sampled, Method, OdeSystem, SampleBatch, SAMPLE_BATCH};
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
@@ -30,7 +31,7 @@ const SIZE_M: f64 = 1e-3;
 fn model(variant: Variant) -> BearingModel {
     BearingModel::new(
         ModelParams::crh_axlebox(),
-        Fault::new(FaultKind::Outer, SIZE_M),
+        Fault::new(Some(Family::Outer), SIZE_M),
         variant,
         SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
     )

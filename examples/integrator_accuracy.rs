@@ -13,7 +13,8 @@
 
 use std::time::Instant;
 
-use axlebox::model::{FaultKind, Side, Variant};
+use axlebox::bearing::Family;
+use axlebox::model::{Side, Variant};
 use axlebox::simulation::{Simulation, SimulationSpec, PAPER_FS_HZ};
 use axlebox::solver::Method;
 use axlebox::speed::SpeedSpec;
@@ -58,7 +59,7 @@ fn main() {
     let base = SimulationSpec {
         bearing: "crh-axlebox".into(),
         variant,
-        fault: FaultKind::Outer,
+        fault: Some(Family::Outer),
         fault_size_mm: 1.0,
         fault_bearing: Side::Right,
         fault_angle_deg: None,

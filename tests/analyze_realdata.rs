@@ -81,11 +81,6 @@ fn healthy_ims_channels_give_none() {
         .filter(|c| c.set == "IMS")
     {
         let o = realdata::run(&dir, case);
-        assert_eq!(
-            o.found(),
-            Some(axlebox::diagnosis::FaultKind::None),
-            "{}",
-            case.converted
-        );
+        assert_eq!(o.found(), Some(None), "{}", case.converted);
     }
 }

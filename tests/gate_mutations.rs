@@ -320,8 +320,8 @@ fn the_healthy_control_checked_as_a_fault_case_fails_its_verdict() {
     // Without a level gate the healthy record's spectrum alone names the
     // outer race: its BPFO line from varying compliance is significant.
     assert_eq!(
-        grouped[1][0].first().analysis.diagnosis.kind.name(),
-        "outer"
+        grouped[1][0].first().analysis.diagnosis.kind,
+        Some(axlebox::bearing::Family::Outer)
     );
     apply_level_gates(&cases, &mut grouped);
     let verdict_of = |i: usize| {

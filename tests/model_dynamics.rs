@@ -4,7 +4,8 @@
 
 mod model_support;
 
-use axlebox::model::{BearingModel, Fault, FaultKind, ModelParams, Variant};
+use axlebox::bearing::Family;
+use axlebox::model::{BearingModel, Fault, ModelParams, Variant};
 use axlebox::speed::SpeedProfile;
 use model_support::rk4;
 
@@ -111,7 +112,7 @@ fn equilibrium_at_rest_stays_at_rest() {
     for variant in Variant::BOTH {
         let m = BearingModel::new(
             ModelParams::crh_axlebox(),
-            Fault::new(FaultKind::Outer, 1e-3),
+            Fault::new(Some(Family::Outer), 1e-3),
             variant,
             SpeedProfile::Constant { speed_rpm: 0.0 },
         )
@@ -138,7 +139,7 @@ fn outer_fault_raises_the_level() {
     let steps = 51_200; // 0.1 s: 14 roller passes over the fault
     let mut peaks = Vec::new();
     for variant in Variant::BOTH {
-        for fault in [Fault::healthy(), Fault::new(FaultKind::Outer, 1e-3)] {
+        for fault in [Fault::healthy(), Fault::new(Some(Family::Outer), 1e-3)] {
             let m = model(
                 variant,
                 fault,
@@ -147,7 +148,7 @@ fn outer_fault_raises_the_level() {
             let a = outer_y_accel(&m, h, steps);
             let peak = a[steps / 5..].iter().fold(0.0f64, |w, v| w.max(v.abs()));
             peaks.push(peak);
-            println!("{variant:?} {:?}: max |a| = {peak:e} m/s²", fault.kind);
+            println!("{variant:?} {:?}: max |a| = {peak:e} m/s²", fault.family);
         }
     }
     assert!(peaks[1] > 100.0 * peaks[0], "{peaks:?}");

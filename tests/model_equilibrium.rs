@@ -2,9 +2,10 @@
 //! vanish, each ring's forces balance, and the roller loads are those docs/paper-notes.md
 //! reports (~400 N paper; ~19.6 kN with the load through the rollers).
 
+use axlebox::bearing::Family;
 use axlebox::model::{
-    BearingModel, Fault, FaultKind, LoadPath, ModelParams, ModelRules, ShaftCoupling, Side,
-    Variant, EQUILIBRIUM_RELATIVE_FORCE_TOL,
+    BearingModel, Fault, LoadPath, ModelParams, ModelRules, ShaftCoupling, Side, Variant,
+    EQUILIBRIUM_RELATIVE_FORCE_TOL,
 };
 use axlebox::solver::OdeSystem;
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
@@ -38,10 +39,10 @@ fn converges_with_vanishing_accelerations_for_every_fault_and_variant() {
     let eq25 = SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal));
     for variant in Variant::BOTH {
         for kind in [
-            FaultKind::None,
-            FaultKind::Outer,
-            FaultKind::Inner,
-            FaultKind::Roller,
+            None,
+            Some(Family::Outer),
+            Some(Family::Inner),
+            Some(Family::Roller),
         ] {
             // At rest and mid-profile (rollers elsewhere, unbalance force on).
             for (speed, t0) in [

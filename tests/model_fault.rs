@@ -3,8 +3,9 @@
 
 use std::f64::consts::{PI, TAU};
 
+use axlebox::bearing::Family;
 use axlebox::model::{
-    fault_depth_m, BearingModel, Fault, FaultKind, ModelParams, PassageContact, Side, Variant,
+    fault_depth_m, BearingModel, Fault, ModelParams, PassageContact, Side, Variant,
     LOAD_ZONE_CENTRE_RAD,
 };
 use axlebox::solver::OdeSystem;
@@ -17,7 +18,7 @@ const DEPTH_ABS_TOL_M: f64 = 1e-17;
 /// then ≤ 2.1e-10 rad.
 const PASSAGE_ANGLE_TOL_RAD: f64 = 1e-9;
 
-fn model(kind: FaultKind, variant: Variant, speed: SpeedProfile) -> BearingModel {
+fn model(kind: Option<Family>, variant: Variant, speed: SpeedProfile) -> BearingModel {
     BearingModel::new(
         ModelParams::crh_axlebox(),
         Fault::new(kind, 1e-3),
@@ -38,7 +39,11 @@ fn depth_is_9_44_micrometres_for_a_1_mm_fault() {
     );
     // Hand value: 13.25 − √(175.5625 − 0.25) = 13.25 − 13.240563 mm.
     assert!((depth - 9.437e-6).abs() < 1e-9, "{depth}");
-    for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+    for kind in [
+        Some(Family::Outer),
+        Some(Family::Inner),
+        Some(Family::Roller),
+    ] {
         let m = model(
             kind,
             Variant::Paper,
@@ -52,9 +57,9 @@ fn depth_is_9_44_micrometres_for_a_1_mm_fault() {
 fn arcs_and_inside_outside_at_hand_worked_angles() {
     // (kind, radius the arc is measured on, mm).
     for (kind, radius_mm) in [
-        (FaultKind::Outer, 120.0),
-        (FaultKind::Inner, 65.0),
-        (FaultKind::Roller, 13.25),
+        (Some(Family::Outer), 120.0),
+        (Some(Family::Inner), 65.0),
+        (Some(Family::Roller), 13.25),
     ] {
         let m = model(
             kind,
@@ -72,7 +77,7 @@ fn arcs_and_inside_outside_at_hand_worked_angles() {
     }
     // The outer arc of 1 mm at R = 120 mm: 2·asin(1/240) = 8.3334e-3 rad.
     let m = model(
-        FaultKind::Outer,
+        Some(Family::Outer),
         Variant::Paper,
         SpeedProfile::Constant { speed_rpm: 0.0 },
     );
@@ -85,10 +90,10 @@ fn arcs_and_inside_outside_at_hand_worked_angles() {
 fn rhs_applies_the_depth_exactly_at_the_passages() {
     let speed = SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal));
     let cases = [
-        (FaultKind::Outer, Variant::Paper),
-        (FaultKind::Outer, Variant::Consistent),
-        (FaultKind::Inner, Variant::Paper),
-        (FaultKind::Inner, Variant::Consistent),
+        (Some(Family::Outer), Variant::Paper),
+        (Some(Family::Outer), Variant::Consistent),
+        (Some(Family::Inner), Variant::Paper),
+        (Some(Family::Inner), Variant::Consistent),
     ];
     for (kind, variant) in cases {
         let m = model(kind, variant, speed.clone());
@@ -131,7 +136,7 @@ fn rhs_applies_the_depth_exactly_at_the_passages() {
 fn roller_defect_meets_both_races_once_per_spin() {
     let speed = SpeedProfile::Constant { speed_rpm: 1200.0 };
     for variant in Variant::BOTH {
-        let m = model(FaultKind::Roller, variant, speed.clone());
+        let m = model(Some(Family::Roller), variant, speed.clone());
         let bsf = m.params().geometry.orders().bsf;
         let events = m.fault_passages(0.0, 0.5);
         let f_shaft_hz = 20.0;
@@ -166,13 +171,13 @@ fn passage_rates_are_the_characteristic_orders() {
     let speed = SpeedProfile::Constant { speed_rpm: 600.0 };
     let f_shaft_hz = 10.0;
     for (kind, variant) in [
-        (FaultKind::Outer, Variant::Paper),
-        (FaultKind::Inner, Variant::Paper),
-        (FaultKind::Inner, Variant::Consistent),
+        (Some(Family::Outer), Variant::Paper),
+        (Some(Family::Inner), Variant::Paper),
+        (Some(Family::Inner), Variant::Consistent),
     ] {
         let m = model(kind, variant, speed.clone());
         let o = m.params().geometry.orders();
-        let order = if kind == FaultKind::Outer {
+        let order = if kind == Some(Family::Outer) {
             o.bpfo
         } else {
             o.bpfi
@@ -201,7 +206,7 @@ fn passage_rates_are_the_characteristic_orders() {
 #[test]
 fn passages_solve_the_angle_equation_under_variable_speed() {
     let speed = SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal));
-    let m = model(FaultKind::Outer, Variant::Paper, speed.clone());
+    let m = model(Some(Family::Outer), Variant::Paper, speed.clone());
     let ftf = m.params().geometry.orders().ftf;
     let events = m.fault_passages(0.0, 7.5);
     let bpfo = m.params().geometry.orders().bpfo;
@@ -233,7 +238,11 @@ const SUM_ORDER_REL_TOL: f64 = 1e-13;
 fn contacts_are_the_forces_the_right_hand_side_integrates() {
     let speed = SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal));
     for variant in Variant::BOTH {
-        for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+        for kind in [
+            Some(Family::Outer),
+            Some(Family::Inner),
+            Some(Family::Roller),
+        ] {
             let m = model(kind, variant, speed.clone());
             let (_, cos_outer) = m.contact_projections();
             let inv_m2 = 1.0 / m.params().rings.outer_ring_mass_kg;

@@ -3,9 +3,10 @@
 
 use std::io::Write;
 
+use axlebox::bearing::Family;
 use axlebox::bearing::{load_bearing_file, resolve_bearing};
 use axlebox::model::{
-    BearingModel, Fault, FaultKind, ModelError, ModelParams, Side, Variant, LOAD_ZONE_CENTRE_RAD,
+    BearingModel, Fault, ModelError, ModelParams, Side, Variant, LOAD_ZONE_CENTRE_RAD,
 };
 use axlebox::speed::SpeedProfile;
 
@@ -189,17 +190,17 @@ fn too_many_rollers_is_rejected() {
 fn fault_size_must_be_positive_and_smaller_than_the_roller() {
     let p = ModelParams::crh_axlebox();
     for size_m in [0.0, -1e-3, 26.5e-3, 30e-3, f64::NAN] {
-        let msg = build(p, Fault::new(FaultKind::Outer, size_m))
+        let msg = build(p, Fault::new(Some(Family::Outer), size_m))
             .unwrap_err()
             .to_string();
         // The key a user writes, in a case file or as `--fault-size-mm`.
         assert!(msg.contains("`fault_size_mm`"), "{size_m}: {msg}");
     }
-    let msg = build(p, Fault::new(FaultKind::Outer, 1e-3).at_angle(f64::NAN))
+    let msg = build(p, Fault::new(Some(Family::Outer), 1e-3).at_angle(f64::NAN))
         .unwrap_err()
         .to_string();
     assert!(msg.contains("`fault_angle_deg`"), "{msg}");
-    assert!(build(p, Fault::new(FaultKind::Roller, 26.4e-3)).is_ok());
+    assert!(build(p, Fault::new(Some(Family::Roller), 26.4e-3)).is_ok());
     // Healthy ignores the size.
     assert!(build(
         p,
@@ -213,11 +214,11 @@ fn fault_size_must_be_positive_and_smaller_than_the_roller() {
 
 #[test]
 fn a_fault_defaults_to_the_right_bearing_and_its_kinds_centre() {
-    let f = Fault::new(FaultKind::Inner, 1e-3);
-    assert_eq!((f.kind, f.bearing), (FaultKind::Inner, Side::Right));
+    let f = Fault::new(Some(Family::Inner), 1e-3);
+    assert_eq!((f.family, f.bearing), (Some(Family::Inner), Side::Right));
     assert_eq!(f.centre_angle_rad, LOAD_ZONE_CENTRE_RAD);
     assert_eq!(f.size_m, 1e-3);
-    let f = Fault::new(FaultKind::Roller, 1e-3).on(Side::Left);
+    let f = Fault::new(Some(Family::Roller), 1e-3).on(Side::Left);
     assert_eq!((f.centre_angle_rad, f.bearing), (0.0, Side::Left));
-    assert_eq!(Fault::healthy().kind, FaultKind::None);
+    assert_eq!(Fault::healthy().family, None);
 }

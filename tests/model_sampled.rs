@@ -6,8 +6,9 @@
 
 mod model_support;
 
+use axlebox::bearing::Family;
 use axlebox::model::{
-    BearingModel, Dof, FaultKind, SampledBearings, Side, Variant, STATE_LEN, VELOCITY_OFFSET,
+    BearingModel, Dof, SampledBearings, Side, Variant, STATE_LEN, VELOCITY_OFFSET,
 };
 use axlebox::simulation::{channel_index, Simulation, SimulationSpec, CHANNEL_COUNT};
 use axlebox::solver::{Method, OdeSystem, Stats};
@@ -90,7 +91,7 @@ fn restricted_samples_keep_the_full_bits() {
 
 /// A short Eq. 25 run of `fault` on the right bearing at 51.2 kHz, from
 /// rest at equilibrium.
-fn short_run(variant: Variant, fault: FaultKind, duration_s: f64) -> SimulationSpec {
+fn short_run(variant: Variant, fault: Option<Family>, duration_s: f64) -> SimulationSpec {
     SimulationSpec {
         bearing: "crh-axlebox".into(),
         variant,
@@ -125,7 +126,7 @@ fn record(spec: &SimulationSpec, sampled: SampledBearings) -> (Vec<[u64; CHANNEL
 
 #[test]
 fn the_default_sample_keeps_every_sensor_channel_of_the_full_one() {
-    let spec = short_run(Variant::Consistent, FaultKind::Inner, 0.4);
+    let spec = short_run(Variant::Consistent, Some(Family::Inner), 0.4);
     let record = |sampled| record(&spec, sampled);
     let (default, stats_default) = record(SampledBearings::default());
     let (full, stats_full) = record(SampledBearings::Full);
@@ -139,7 +140,7 @@ fn the_default_sample_keeps_every_sensor_channel_of_the_full_one() {
 
 #[test]
 fn a_simulation_restricted_to_the_right_bearing_keeps_its_channels() {
-    let spec = short_run(Variant::Paper, FaultKind::Outer, 0.6);
+    let spec = short_run(Variant::Paper, Some(Family::Outer), 0.6);
     let record = |sampled| record(&spec, sampled);
     let (all, stats_all) = record(SampledBearings::Both);
     let (right, stats_right) = record(SampledBearings::RightOnly);

@@ -6,7 +6,8 @@
 
 mod model_support;
 
-use axlebox::model::{BearingModel, FaultKind, Side, Variant, STATE_LEN};
+use axlebox::bearing::Family;
+use axlebox::model::{BearingModel, Side, Variant, STATE_LEN};
 use axlebox::model::{Fault, ModelParams};
 use axlebox::simulation::{default_integrator, DEFAULT_DOPRI_MAX_STEP_S};
 use axlebox::solver::{integrate_sampled, Method, OdeSystem};
@@ -59,8 +60,12 @@ fn bracket(m: &BearingModel, t_a: f64, t_b: f64) -> (f64, f64) {
 #[test]
 fn only_a_faulty_bearing_has_switches() {
     for variant in Variant::BOTH {
-        assert!(!eq25_model(variant, FaultKind::None, Side::Right).has_switches());
-        for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+        assert!(!eq25_model(variant, None, Side::Right).has_switches());
+        for kind in [
+            Some(Family::Outer),
+            Some(Family::Inner),
+            Some(Family::Roller),
+        ] {
             assert!(
                 eq25_model(variant, kind, Side::Right).has_switches(),
                 "{kind:?}"
@@ -73,7 +78,11 @@ fn only_a_faulty_bearing_has_switches() {
 fn the_piece_changes_exactly_where_the_contact_force_jumps() {
     let a_y = Side::Right.dofs().outer_y.velocity();
     for variant in Variant::BOTH {
-        for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+        for kind in [
+            Some(Family::Outer),
+            Some(Family::Inner),
+            Some(Family::Roller),
+        ] {
             let m = eq25_model(variant, kind, Side::Right);
             // 2 s into Eq. 25: the shaft turns at ~1000 rpm.
             let t0_s = 2.0;
@@ -126,13 +135,13 @@ const STEP_ROUNDING_S: f64 = 1e-15;
 /// `method` and sampled at 51.2 kHz, and the model's shortest piece over
 /// it, s.
 fn longest_step_and_shortest_piece_s(
-    fault: FaultKind,
+    fault: Option<Family>,
     size_m: f64,
     method: Method,
     (t0_s, duration_s): (f64, f64),
 ) -> (f64, f64) {
     let fault = match fault {
-        FaultKind::None => Fault::healthy(),
+        None => Fault::healthy(),
         kind => Fault::new(kind, size_m),
     };
     let model = BearingModel::new(
@@ -158,7 +167,7 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
     // over a 0.2 mm inner fault for 25.2 µs.
     let around_peak = (2.95, 0.1);
     let (longest, piece) = longest_step_and_shortest_piece_s(
-        FaultKind::Outer,
+        Some(Family::Outer),
         2e-4,
         default_integrator(),
         around_peak,
@@ -173,7 +182,7 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
     );
     // With no cap at all, the passage alone bounds the step.
     let (longest, piece) = longest_step_and_shortest_piece_s(
-        FaultKind::Inner,
+        Some(Family::Inner),
         2e-4,
         Method::dormand_prince(3e-4, 1e-12),
         around_peak,
@@ -183,7 +192,7 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
     // A longer passage (1 mm: 95.5 µs) leaves the cases' cap in force, and
     // a healthy bearing has no pieces.
     let (longest, piece) = longest_step_and_shortest_piece_s(
-        FaultKind::Outer,
+        Some(Family::Outer),
         1e-3,
         default_integrator(),
         around_peak,
@@ -194,6 +203,6 @@ fn no_step_is_longer_than_the_shortest_fault_passage() {
         "{longest}"
     );
     let (_, piece) =
-        longest_step_and_shortest_piece_s(FaultKind::None, 1e-3, default_integrator(), around_peak);
+        longest_step_and_shortest_piece_s(None, 1e-3, default_integrator(), around_peak);
     assert_eq!(piece, f64::INFINITY);
 }

@@ -4,9 +4,10 @@
 
 mod model_support;
 
+use axlebox::bearing::Family;
 use axlebox::model::{
-    BearingModel, Fault, FaultKind, FaultKinematics, LoadPath, ModelParams, ModelRules,
-    ShaftCoupling, Side, Unbalance, Variant,
+    BearingModel, Fault, FaultKinematics, LoadPath, ModelParams, ModelRules, ShaftCoupling, Side,
+    Unbalance, Variant,
 };
 use axlebox::solver::OdeSystem;
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
@@ -19,7 +20,7 @@ fn eq25() -> SpeedProfile {
     SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal))
 }
 
-fn model(rules: ModelRules, kind: FaultKind) -> BearingModel {
+fn model(rules: ModelRules, kind: Option<Family>) -> BearingModel {
     BearingModel::with_rules(
         ModelParams::crh_axlebox(),
         Fault::new(kind, 1e-3),
@@ -32,7 +33,7 @@ fn model(rules: ModelRules, kind: FaultKind) -> BearingModel {
 /// A generic state: the consistent equilibrium (every roller set loaded)
 /// moved off it a little.
 fn state() -> [f64; 24] {
-    let m = model(Variant::Consistent.rules(), FaultKind::None);
+    let m = model(Variant::Consistent.rules(), None);
     perturbed(&m.equilibrium(T_MID_S).unwrap(), 2e-8, 1e-4)
 }
 
@@ -56,14 +57,14 @@ const RINGS: [usize; 8] = [14, 15, 16, 17, 19, 20, 21, 22];
 fn each_rule_changes_only_its_equations() {
     let y = state();
     let paper = Variant::Paper.rules();
-    let cases: [(&str, ModelRules, FaultKind, &[usize]); 8] = [
+    let cases: [(&str, ModelRules, Option<Family>, &[usize]); 8] = [
         (
             "coupling",
             ModelRules {
                 coupling: ShaftCoupling::Reciprocal,
                 ..paper
             },
-            FaultKind::Outer,
+            Some(Family::Outer),
             &INNER_RINGS,
         ),
         (
@@ -72,7 +73,7 @@ fn each_rule_changes_only_its_equations() {
                 load_path: LoadPath::InnerRing,
                 ..paper
             },
-            FaultKind::Outer,
+            Some(Family::Outer),
             &Y_RINGS,
         ),
         (
@@ -81,7 +82,7 @@ fn each_rule_changes_only_its_equations() {
                 unbalance: Unbalance::ExactAngle,
                 ..paper
             },
-            FaultKind::Outer,
+            Some(Family::Outer),
             &SHAFT,
         ),
         (
@@ -90,7 +91,7 @@ fn each_rule_changes_only_its_equations() {
                 kinematics: FaultKinematics::Physical,
                 ..paper
             },
-            FaultKind::None,
+            None,
             &[],
         ),
         (
@@ -99,7 +100,7 @@ fn each_rule_changes_only_its_equations() {
                 kinematics: FaultKinematics::Physical,
                 ..paper
             },
-            FaultKind::Outer,
+            Some(Family::Outer),
             &[],
         ),
         (
@@ -108,7 +109,7 @@ fn each_rule_changes_only_its_equations() {
                 kinematics: FaultKinematics::Physical,
                 ..paper
             },
-            FaultKind::Inner,
+            Some(Family::Inner),
             &RINGS,
         ),
         (
@@ -117,13 +118,13 @@ fn each_rule_changes_only_its_equations() {
                 kinematics: FaultKinematics::Physical,
                 ..paper
             },
-            FaultKind::Roller,
+            Some(Family::Roller),
             &RINGS,
         ),
         (
             "all four",
             Variant::Consistent.rules(),
-            FaultKind::Inner,
+            Some(Family::Inner),
             &[12, 13, 14, 15, 16, 17, 19, 20, 21, 22],
         ),
     ];

@@ -4,8 +4,8 @@
 //! true speed the analysis must find the main line within 0.1 % and name
 //! the right family; healthy signals must give `none`.
 
+use axlebox::bearing::Family;
 use axlebox::bearing::{CharacteristicOrders, Preset};
-use axlebox::diagnosis::FaultKind;
 use axlebox::signal::{analyze, Analysis, AnalysisOptions, OrderMethod};
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile};
 use axlebox::synth::{synthesize, ImpulseTrain, Modulation, NoiseLevel, ShaftHarmonic, SynthSpec};
@@ -79,8 +79,8 @@ fn analysed(samples: &[f64], speed: &SpeedProfile, method: OrderMethod) -> Analy
 }
 
 /// Checks verdict and main-line accuracy; returns the relative error.
-fn check(a: &Analysis, kind: FaultKind, k: usize, true_order: f64) -> f64 {
-    assert_eq!(a.diagnosis.kind, kind, "{}", a.diagnosis.reason);
+fn check(a: &Analysis, kind: Family, k: usize, true_order: f64) -> f64 {
+    assert_eq!(a.diagnosis.kind, Some(kind), "{}", a.diagnosis.reason);
     let f = a.faults.iter().find(|f| f.kind == kind).unwrap();
     let h = f.harmonics.iter().find(|h| h.k == k).unwrap();
     let err = (h.found_order - true_order) / true_order;
@@ -100,7 +100,7 @@ fn outer_fault_under_run_up_run_down_and_sinusoidal_speed() {
     for (seed, speed) in [(11u64, run_up()), (12, run_down()), (13, sinusoidal())] {
         let x = record(vec![train(bpfo, None)], &speed, seed);
         let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
-        let err = check(&a, FaultKind::Outer, 1, bpfo);
+        let err = check(&a, Family::Outer, 1, bpfo);
         println!("outer, seed {seed}: 1x error {:+.4} %", 100.0 * err);
     }
 }
@@ -115,7 +115,7 @@ fn inner_fault_modulated_by_the_shaft() {
     };
     let x = record(vec![train(bpfi, Some(m))], &speed, 21);
     let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
-    let err = check(&a, FaultKind::Inner, 1, bpfi);
+    let err = check(&a, Family::Inner, 1, bpfi);
     println!("inner: 1x error {:+.4} %", 100.0 * err);
 }
 
@@ -127,7 +127,7 @@ fn roller_fault_at_twice_the_spin_order() {
     let speed = sinusoidal();
     let x = record(vec![train(bsf2, None)], &speed, 31);
     let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
-    let err = check(&a, FaultKind::Roller, 2, bsf2);
+    let err = check(&a, Family::Roller, 2, bsf2);
     println!("roller: 2xBSF error {:+.4} %", 100.0 * err);
 }
 
@@ -138,7 +138,7 @@ fn angle_time_method_finds_the_same_fault() {
     let x = record(vec![train(bpfo, None)], &speed, 41);
     let a = analysed(&x, &speed, OrderMethod::AngleTime);
     assert_eq!(a.method, OrderMethod::AngleTime);
-    let err = check(&a, FaultKind::Outer, 1, bpfo);
+    let err = check(&a, Family::Outer, 1, bpfo);
     println!("outer, angle-time: 1x error {:+.4} %", 100.0 * err);
 }
 
@@ -147,7 +147,7 @@ fn healthy_signal_gives_none() {
     for (seed, speed) in [(51u64, run_up()), (52, run_down()), (53, sinusoidal())] {
         let x = record(Vec::new(), &speed, seed);
         let a = analysed(&x, &speed, OrderMethod::ComputedOrderTracking);
-        assert_eq!(a.diagnosis.kind, FaultKind::None, "{}", a.diagnosis.reason);
+        assert_eq!(a.diagnosis.kind, None, "{}", a.diagnosis.reason);
     }
 }
 
@@ -180,7 +180,11 @@ fn load_zone_modulation_is_told_from_a_fault_by_level() {
     let faulty = record(vec![train(o.bpfo, None)], &speed, 62);
 
     let plain = analysed(&healthy, &speed, OrderMethod::ComputedOrderTracking);
-    assert_eq!(plain.diagnosis.kind, FaultKind::Outer, "the caveat itself");
+    assert_eq!(
+        plain.diagnosis.kind,
+        Some(Family::Outer),
+        "the caveat itself"
+    );
 
     // Healthy limit: ten times the healthy band level, far below the fault's.
     let limit = 10.0 * plain.evidence.band_rms;
@@ -192,7 +196,12 @@ fn load_zone_modulation_is_told_from_a_fault_by_level() {
         ..AnalysisOptions::default()
     };
     let h = analyze(&healthy, FS_HZ, &speed, &o, &gated).unwrap();
-    assert_eq!(h.diagnosis.kind, FaultKind::None, "{}", h.diagnosis.reason);
+    assert_eq!(h.diagnosis.kind, None, "{}", h.diagnosis.reason);
     let f = analyze(&faulty, FS_HZ, &speed, &o, &gated).unwrap();
-    assert_eq!(f.diagnosis.kind, FaultKind::Outer, "{}", f.diagnosis.reason);
+    assert_eq!(
+        f.diagnosis.kind,
+        Some(Family::Outer),
+        "{}",
+        f.diagnosis.reason
+    );
 }

@@ -9,6 +9,7 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::Path;
 
+use axlebox::bearing::{fault_name, Family};
 use axlebox::io::AtomicFile;
 
 fn main() -> std::process::ExitCode {
@@ -35,7 +36,7 @@ fn main() -> std::process::ExitCode {
         let env = case.env.map_or("–".into(), |e| format!("{e:.0}"));
         let (verdict, conf, band, kurt) = match &o.analysis {
             Ok(a) => (
-                a.diagnosis.kind.name().to_string(),
+                fault_name(a.diagnosis.kind).to_string(),
                 format!("{:.2}", a.diagnosis.confidence),
                 format!("{:.0}–{:.0}", a.band_hz.0, a.band_hz.1),
                 format!("{:.1}", a.evidence.impulsiveness),
@@ -59,7 +60,7 @@ fn main() -> std::process::ExitCode {
                 // all harmonics are off by the same fraction (speed or slip)
                 // or not (a wrong line).
                 if let Ok(a) = &o.analysis {
-                    if let Some(f) = a.faults.iter().find(|f| f.kind == case.expected) {
+                    if let Some(f) = a.faults.iter().find(|f| Some(f.kind) == case.expected) {
                         let errs: Vec<String> = f
                             .harmonics
                             .iter()
@@ -84,7 +85,7 @@ fn main() -> std::process::ExitCode {
                                 let h = e
                                     .faults
                                     .iter()
-                                    .find(|f| f.kind == case.expected)
+                                    .find(|f| Some(f.kind) == case.expected)
                                     .map(|f| &f.harmonics[0]);
                                 format!(
                                     " With the speed estimated from the vibration instead \
@@ -92,7 +93,7 @@ fn main() -> std::process::ExitCode {
                                      {}.",
                                     e.speed_range_rpm.0,
                                     e.speed_range_rpm.1,
-                                    e.diagnosis.kind.name(),
+                                    fault_name(e.diagnosis.kind),
                                     h.map_or("–".into(), |h| format!(
                                         "{:+.3} %",
                                         100.0 * h.rel_error
@@ -119,7 +120,7 @@ fn main() -> std::process::ExitCode {
                                          the verdict is {} and the 1× error {:+.3} %: within \
                                          the 1 % bound, which `tests/analyze_realdata.rs` \
                                          gates.",
-                                        m.found().map_or("–", |k| k.name()),
+                                        m.found().map_or("–", fault_name),
                                         100.0 * e
                                     ),
                                     None => String::new(),
@@ -147,14 +148,14 @@ fn main() -> std::process::ExitCode {
                 let line = e
                     .faults
                     .iter()
-                    .find(|f| f.kind == case.expected)
-                    .map(|f| &f.harmonics[usize::from(case.expected.name() == "roller")]);
+                    .find(|f| Some(f.kind) == case.expected)
+                    .map(|f| &f.harmonics[usize::from(case.expected == Some(Family::Roller))]);
                 (
                     format!("{:.0}–{:.0}", e.speed_range_rpm.0, e.speed_range_rpm.1),
                     format!("{:+.2} %", 100.0 * (mid / case.rpm - 1.0)),
                     format!(
                         "{} ({})",
-                        e.diagnosis.kind.name(),
+                        fault_name(e.diagnosis.kind),
                         line.map_or("–".into(), |h| format!("{:+.3} %", 100.0 * h.rel_error))
                     ),
                 )
@@ -167,9 +168,12 @@ fn main() -> std::process::ExitCode {
             case.set,
             case.fault,
             case.rpm,
-            case.expected.name(),
+            fault_name(case.expected),
         );
-        println!("{name}: expected {}, found {verdict}", case.expected.name());
+        println!(
+            "{name}: expected {}, found {verdict}",
+            fault_name(case.expected)
+        );
     }
     let mut doc = String::new();
     doc.push_str(

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use axlebox::bearing::CharacteristicOrders;
-use axlebox::diagnosis::FaultKind;
+use axlebox::bearing::Family;
 use axlebox::io::{read_recording, ReadOptions};
 use axlebox::signal::{analyze, Analysis, AnalysisOptions};
 use axlebox::speed::SpeedProfile;
@@ -37,7 +37,8 @@ pub struct Case {
     pub converted: String,
     pub set: String,
     pub fault: String,
-    pub expected: FaultKind,
+    /// The family the file's fault belongs to (`None`: healthy).
+    pub expected: Option<Family>,
     pub rpm: f64,
     pub orders: CharacteristicOrders,
     /// README env score for the file's own fault line (None: healthy).
@@ -51,8 +52,8 @@ pub struct Outcome {
 }
 
 impl Outcome {
-    /// Verdict found (None on error).
-    pub fn found(&self) -> Option<FaultKind> {
+    /// Verdict found (the outer `None` on error).
+    pub fn found(&self) -> Option<Option<Family>> {
         self.analysis.as_ref().ok().map(|a| a.diagnosis.kind)
     }
 
@@ -60,11 +61,8 @@ impl Outcome {
     /// roller fault. (order rel. error, snr dB).
     pub fn main_line(&self) -> Option<(usize, f64, f64)> {
         let a = self.analysis.as_ref().ok()?;
-        let family = match self.case.expected {
-            FaultKind::None => return None,
-            k => k,
-        };
-        let k = if family == FaultKind::Roller { 2 } else { 1 };
+        let family = self.case.expected?;
+        let k = axlebox::diagnosis::main_harmonics(family);
         let f = a.faults.iter().find(|f| f.kind == family)?;
         let h = f.harmonics.iter().find(|h| h.k == k)?;
         Some((k, h.rel_error, h.snr_db))
@@ -84,15 +82,15 @@ impl Outcome {
     }
 }
 
-fn expected_kind(fault: &str) -> FaultKind {
+fn expected_family(fault: &str) -> Option<Family> {
     if fault.starts_with("inner") {
-        FaultKind::Inner
+        Some(Family::Inner)
     } else if fault.starts_with("outer") {
-        FaultKind::Outer
+        Some(Family::Outer)
     } else if fault.starts_with("ball") {
-        FaultKind::Roller
+        Some(Family::Roller)
     } else {
-        FaultKind::None
+        None
     }
 }
 
@@ -156,13 +154,13 @@ pub fn cases(dir: &Path) -> Result<Vec<Case>, String> {
                 .map_err(|e| format!("{}: {e}", &rec[c]))
         };
         let fault = rec[c_fault].to_string();
-        let expected = expected_kind(&fault);
+        let expected = expected_family(&fault);
         let converted = rec[c_conv].to_string();
         let env = env.get(&converted).and_then(|&(o, i, b)| match expected {
-            FaultKind::Outer => Some(o),
-            FaultKind::Inner => Some(i),
-            FaultKind::Roller => Some(b),
-            FaultKind::None => None,
+            Some(Family::Outer) => Some(o),
+            Some(Family::Inner) => Some(i),
+            Some(Family::Roller) => Some(b),
+            None => None,
         });
         out.push(Case {
             set: set.to_string(),

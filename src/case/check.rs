@@ -1,7 +1,8 @@
 //! What a case verifies.
 
 use super::SpeedSource;
-use crate::model::{FaultKind, Variant};
+use crate::bearing::Family;
+use crate::model::Variant;
 
 /// Gated checks fail the run; claims are reported only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -11,36 +12,6 @@ pub enum CheckKind {
     Gated,
     /// A statement of the paper, reported as reproduced or not.
     Claim,
-}
-
-/// A fault family's characteristic order (Eqs. 22–24).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Family {
-    /// BPFO, Eq. 22.
-    Outer,
-    /// BPFI, Eq. 23.
-    Inner,
-    /// BSF, Eq. 24 (sign corrected); a defect striking both races shows at
-    /// its k = 2.
-    Roller,
-}
-
-impl Family {
-    /// The family's name in reports ("outer", "inner", "roller").
-    pub fn name(self) -> &'static str {
-        self.verdict().name()
-    }
-
-    /// The family as the analysis's findings and verdict name it.
-    pub fn verdict(self) -> crate::diagnosis::FaultKind {
-        use crate::diagnosis::FaultKind as Verdict;
-        match self {
-            Family::Outer => Verdict::Outer,
-            Family::Inner => Verdict::Inner,
-            Family::Roller => Verdict::Roller,
-        }
-    }
 }
 
 /// A level that "grows", "beats the control" or "stays above".
@@ -152,7 +123,9 @@ pub enum Check {
     Diagnosis {
         kind: CheckKind,
         variant: Variant,
-        expected: FaultKind,
+        /// The family the verdict names, or `"none"`.
+        #[serde(with = "crate::bearing::or_none")]
+        expected: Option<Family>,
         /// Speed source whose analysis is read (default: the case's first).
         #[serde(default)]
         speed: Option<SpeedSource>,
@@ -176,17 +149,6 @@ pub enum Check {
 
 fn first_harmonic() -> u32 {
     1
-}
-
-/// The verdict a simulated fault should get.
-pub fn expected_verdict(fault: FaultKind) -> crate::diagnosis::FaultKind {
-    use crate::diagnosis::FaultKind as Verdict;
-    match fault {
-        FaultKind::None => Verdict::None,
-        FaultKind::Outer => Verdict::Outer,
-        FaultKind::Inner => Verdict::Inner,
-        FaultKind::Roller => Verdict::Roller,
-    }
 }
 
 impl Check {

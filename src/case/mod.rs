@@ -13,7 +13,7 @@ mod file;
 mod rules;
 mod speed_source;
 
-pub use check::{expected_verdict, Check, CheckKind, Family, LineCheck, Metric};
+pub use check::{Check, CheckKind, LineCheck, Metric};
 pub use error::CaseError;
 pub use file::{
     list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, HealthyControl, Refit, SweepSpec,

@@ -2,8 +2,7 @@
 
 use std::path::Path;
 
-use super::{expected_verdict, Case, CaseError, Check, LineCheck};
-use crate::model::FaultKind;
+use super::{Case, CaseError, Check, LineCheck};
 
 /// A search window must be at least this many times its bound on each
 /// side: a window no wider than the bound cannot hold a failing value, so
@@ -164,14 +163,14 @@ pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
             Check::Diagnosis { expected, .. } => {
                 let gated =
                     analysis.healthy_control.is_some() || analysis.healthy_band_rms_m_s2.is_some();
-                if *expected != FaultKind::None && !gated {
+                if let (Some(family), false) = (expected, gated) {
                     return Err(invalid(
                         key("expected"),
                         format!(
                             "names a `{}` fault, but the case has no level gate: a healthy \
                              bearing's spectrum shows BPFO too (varying compliance), so set \
                              `[analysis] healthy_control` or `healthy_band_rms_m_s2`",
-                            expected_verdict(*expected).name()
+                            family.name()
                         ),
                     ));
                 }

@@ -151,7 +151,7 @@ fn summary(a: &Analysis, speed: &Speed) -> String {
     }
     s.push_str(&format!(
         "diagnosis: {} (confidence {:.2}): {}",
-        a.diagnosis.kind.name(),
+        axlebox::bearing::fault_name(a.diagnosis.kind),
         a.diagnosis.confidence,
         a.diagnosis.reason
     ));

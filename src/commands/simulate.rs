@@ -5,8 +5,9 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
+use axlebox::bearing::Family;
 use axlebox::case::load_case;
-use axlebox::model::{FaultKind, Side, Variant};
+use axlebox::model::{Side, Variant};
 use axlebox::simulation::{
     default_integrator, write_record, NoiseEnvelope, NoiseSpec, RecordFormat, Sidecar, Simulation,
     SimulationSpec,
@@ -21,7 +22,7 @@ fn default_spec() -> SimulationSpec {
     SimulationSpec {
         bearing: "crh-axlebox".into(),
         variant: Variant::Paper,
-        fault: FaultKind::Outer,
+        fault: Some(Family::Outer),
         fault_size_mm: 1.0,
         fault_bearing: Side::Right,
         fault_angle_deg: None,
@@ -44,10 +45,10 @@ fn spec_from_args(args: &SimulateArgs) -> Result<SimulationSpec, axlebox::Error>
     }
     if let Some(f) = args.fault {
         spec.fault = match f {
-            FaultArg::None => FaultKind::None,
-            FaultArg::Outer => FaultKind::Outer,
-            FaultArg::Inner => FaultKind::Inner,
-            FaultArg::Roller => FaultKind::Roller,
+            FaultArg::None => None,
+            FaultArg::Outer => Some(Family::Outer),
+            FaultArg::Inner => Some(Family::Inner),
+            FaultArg::Roller => Some(Family::Roller),
         };
     }
     if let Some(s) = args.fault_size_mm {

@@ -13,7 +13,8 @@
 
 use crate::signal::OrderSpectrum;
 
-use super::{DiagnosisOptions, FaultFinding, FaultKind};
+use super::{main_harmonics, DiagnosisOptions, FaultFinding};
+use crate::bearing::Family;
 
 /// Hann window equivalent noise bandwidth, bins (Harris 1978, Table 1).
 const HANN_ENBW_BINS: f64 = 1.5;
@@ -76,13 +77,13 @@ pub enum Explanation {
     Roller,
 }
 
-impl Explanation {
-    /// The explanation "a line of family `kind`".
-    pub fn family(kind: FaultKind) -> Self {
-        match kind {
-            FaultKind::Outer => Explanation::Outer,
-            FaultKind::Inner => Explanation::Inner,
-            _ => Explanation::Roller,
+impl From<Family> for Explanation {
+    /// The explanation "a line of family `family`".
+    fn from(family: Family) -> Self {
+        match family {
+            Family::Outer => Explanation::Outer,
+            Family::Inner => Explanation::Inner,
+            Family::Roller => Explanation::Roller,
         }
     }
 }
@@ -110,7 +111,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Searches harmonics k = 1..=`opts.harmonics` of `theory_order`.
 ///
-/// First the family's main lines ([`FaultKind::main_harmonics`]: k = 1,
+/// First the family's main lines ([`main_harmonics`]: k = 1,
 /// for a roller also k = 2) are each searched within ±max(`min_search_bins`
 /// bins, `slip_fraction`) of theory. The strongest of them that is
 /// significant (and not a shaft line) is the anchor: slip shifts all
@@ -124,13 +125,13 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// off the real 2×BSF line.
 pub fn find_harmonics(
     spectrum: &OrderSpectrum,
-    kind: FaultKind,
+    kind: Family,
     theory_order: f64,
     opts: &DiagnosisOptions,
 ) -> FaultFinding {
     let res = spectrum.resolution_orders;
     let slip_half = |expected: f64| (opts.min_search_bins * res).max(opts.slip_fraction * expected);
-    let main_k = kind.main_harmonics().min(opts.harmonics);
+    let main_k = main_harmonics(kind).min(opts.harmonics);
     let mut harmonics: Vec<Option<HarmonicPeak>> = vec![None; opts.harmonics];
     let mut anchor: Option<(usize, f64, f64)> = None; // (k, order, evidence)
     for k in 1..=main_k {

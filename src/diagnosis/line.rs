@@ -16,7 +16,8 @@ use crate::signal::OrderSpectrum;
 
 use super::harmonics::{measure, threshold_ratio};
 use super::verdict::{explaining_orders, leader};
-use super::{DiagnosisOptions, Explanation, FaultFinding, FaultKind, HarmonicPeak};
+use super::{DiagnosisOptions, Explanation, FaultFinding, HarmonicPeak};
+use crate::bearing::Family;
 
 /// One harmonic's search and what it found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -41,7 +42,7 @@ pub struct LineSearch {
 pub fn search_line(
     spectrum: &OrderSpectrum,
     findings: &[FaultFinding],
-    kind: FaultKind,
+    kind: Family,
     k: usize,
     theory_order: f64,
     window_fraction: f64,
@@ -71,7 +72,7 @@ pub fn search_line(
 /// explaining orders lies within `min_search_bins` bins of `order`.
 fn explained_by_leader(
     findings: &[FaultFinding],
-    kind: FaultKind,
+    kind: Family,
     order: f64,
     res: f64,
     opts: &DiagnosisOptions,
@@ -84,7 +85,7 @@ fn explained_by_leader(
     explaining_orders(lead)
         .iter()
         .any(|&o| (o - order).abs() <= tol)
-        .then(|| Explanation::family(lead.kind))
+        .then(|| Explanation::from(lead.kind))
 }
 
 #[cfg(test)]
@@ -124,8 +125,8 @@ mod tests {
         let theory = 3.5;
         let s = spectrum(&[(theory, 1.0), (2.0 * theory * 1.01, 1.0)]);
         let opts = DiagnosisOptions::default();
-        let f = vec![find_harmonics(&s, FaultKind::Outer, theory, &opts)];
-        let two = search_line(&s, &f, FaultKind::Outer, 2, theory, 0.03, &opts);
+        let f = vec![find_harmonics(&s, Family::Outer, theory, &opts)];
+        let two = search_line(&s, &f, Family::Outer, 2, theory, 0.03, &opts);
         let p = two.peak.expect("a line in the window");
         assert!(
             ((p.found_order - 7.07) / 7.07).abs() < 1e-3,
@@ -157,11 +158,11 @@ mod tests {
             method: OrderMethod::ComputedOrderTracking,
         };
         let opts = DiagnosisOptions::default();
-        let flank = search_line(&s, &[], FaultKind::Outer, 1, 10.5, 0.0, &opts);
+        let flank = search_line(&s, &[], Family::Outer, 1, 10.5, 0.0, &opts);
         assert!(flank.peak.is_none(), "{:?}", flank.peak);
-        let at_line = search_line(&s, &[], FaultKind::Outer, 1, 10.0, 0.0, &opts);
+        let at_line = search_line(&s, &[], Family::Outer, 1, 10.0, 0.0, &opts);
         assert!(at_line.peak.is_some());
-        let beyond = search_line(&s, &[], FaultKind::Outer, 1, 39.99, 0.0, &opts);
+        let beyond = search_line(&s, &[], Family::Outer, 1, 39.99, 0.0, &opts);
         assert!(beyond.peak.is_none());
     }
 
@@ -177,14 +178,14 @@ mod tests {
         // Inner leads with 1×..3×; outer's 3× window holds inner's 2×.
         let s = spectrum(&[(5.415, 1.0), (10.83, 0.6), (16.245, 0.4)]);
         let opts = DiagnosisOptions::default();
-        let f: Vec<FaultFinding> = [(FaultKind::Outer, 3.5848), (FaultKind::Inner, 5.4152)]
+        let f: Vec<FaultFinding> = [(Family::Outer, 3.5848), (Family::Inner, 5.4152)]
             .into_iter()
             .map(|(k, o)| find_harmonics(&s, k, o, &opts))
             .collect();
-        let outer3 = search_line(&s, &f, FaultKind::Outer, 3, 3.5848, 0.01, &opts);
+        let outer3 = search_line(&s, &f, Family::Outer, 3, 3.5848, 0.01, &opts);
         let p = outer3.peak.expect("inner's 2× is in the window");
         assert_eq!(p.explained_by, Some(Explanation::Inner));
-        let inner2 = search_line(&s, &f, FaultKind::Inner, 2, 5.4152, 0.01, &opts);
+        let inner2 = search_line(&s, &f, Family::Inner, 2, 5.4152, 0.01, &opts);
         assert_eq!(inner2.peak.expect("own line").explained_by, None);
     }
 }

@@ -22,47 +22,18 @@ pub use harmonics::{find_harmonics, Explanation, HarmonicPeak};
 pub use line::{search_line, LineSearch};
 pub use verdict::{diagnose, Diagnosis, Evidence};
 
+use crate::bearing::Family;
 use crate::signal::AnalysisError;
 
-/// A bearing fault family, or none.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum FaultKind {
-    /// Outer race (BPFO).
-    Outer,
-    /// Inner race (BPFI).
-    Inner,
-    /// Rolling element (BSF; a defect striking both races shows at 2×BSF,
-    /// which is harmonic k = 2 of this family).
-    Roller,
-    /// No fault.
-    None,
-}
-
-impl FaultKind {
-    /// The three fault families searched.
-    pub const FAULTS: [FaultKind; 3] = [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller];
-
-    /// Harmonics k = 1..=this are the family's main lines: a fault shows
-    /// at least one of them. For a roller it is 1×BSF or 2×BSF (a defect
-    /// striking both races shows at 2×BSF and not at BSF, `docs/paper-notes.md`, "Fault
-    /// kinematics"); for the races the fundamental. Higher harmonics alone
-    /// are as likely sidebands of something else.
-    pub fn main_harmonics(self) -> usize {
-        match self {
-            FaultKind::Roller => 2,
-            _ => 1,
-        }
-    }
-
-    /// Lower-case name, as in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            FaultKind::Outer => "outer",
-            FaultKind::Inner => "inner",
-            FaultKind::Roller => "roller",
-            FaultKind::None => "none",
-        }
+/// Harmonics k = 1..=this are `family`'s main lines: a fault shows at
+/// least one of them. For a roller it is 1×BSF or 2×BSF (a defect striking
+/// both races shows at 2×BSF and not at BSF, `docs/paper-notes.md`, "Fault
+/// kinematics"); for the races the fundamental. Higher harmonics alone are
+/// as likely sidebands of something else.
+pub fn main_harmonics(family: Family) -> usize {
+    match family {
+        Family::Roller => 2,
+        Family::Outer | Family::Inner => 1,
     }
 }
 
@@ -70,7 +41,7 @@ impl FaultKind {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FaultFinding {
     /// Family.
-    pub kind: FaultKind,
+    pub kind: Family,
     /// Its theoretical fundamental order (BPFO, BPFI or BSF).
     pub theory_order: f64,
     /// Harmonics k = 1, 2, ….

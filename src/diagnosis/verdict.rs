@@ -1,6 +1,7 @@
 //! The verdict: which family, if any, and how sure.
 
-use super::{DiagnosisOptions, Explanation, FaultFinding, FaultKind};
+use super::{main_harmonics, DiagnosisOptions, Explanation, FaultFinding};
+use crate::bearing::Family;
 
 /// Shaft-order sidebands of a winning line that explain other lines.
 const SIDEBANDS: i32 = 3;
@@ -18,7 +19,8 @@ pub struct Evidence {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Diagnosis {
     /// Fault family, or `none`.
-    pub kind: FaultKind,
+    #[serde(with = "crate::bearing::or_none")]
+    pub kind: Option<Family>,
     /// 0..1: see `docs/analysis.md` ("Confidence").
     pub confidence: f64,
     /// One sentence saying why.
@@ -69,7 +71,7 @@ pub fn diagnose(
     // `docs/paper-notes.md`, "Fault kinematics"). Higher harmonics alone are as likely
     // sidebands of something else.
     let qualifies = |f: &FaultFinding| {
-        let main_k = f.kind.main_harmonics();
+        let main_k = main_harmonics(f.kind);
         f.evidence >= opts.min_evidence
             && f.harmonics
                 .iter()
@@ -87,7 +89,7 @@ pub fn diagnose(
                 if h.explained_by.is_none()
                     && lines.iter().any(|&o| (o - h.found_order).abs() <= tol)
                 {
-                    h.explained_by = Some(Explanation::family(kind));
+                    h.explained_by = Some(Explanation::from(kind));
                 }
             }
             f.recount();
@@ -100,7 +102,7 @@ pub fn diagnose(
         let strongest = findings
             .iter()
             .flat_map(|f| {
-                let main_k = f.kind.main_harmonics();
+                let main_k = main_harmonics(f.kind);
                 f.harmonics
                     .iter()
                     .filter(move |h| h.k <= main_k && h.explained_by.is_none())
@@ -108,7 +110,7 @@ pub fn diagnose(
             })
             .fold(0.0, f64::max);
         return Diagnosis {
-            kind: FaultKind::None,
+            kind: None,
             confidence: 1.0 - 10f64.powf(-(opts.min_evidence - strongest).max(0.0)),
             reason: format!(
                 "no family has a significant main line with evidence ≥ {:.1} (strongest \
@@ -120,7 +122,7 @@ pub fn diagnose(
     if let Some(min_k) = opts.min_impulsiveness {
         if band.impulsiveness < min_k {
             return Diagnosis {
-                kind: FaultKind::None,
+                kind: None,
                 confidence: (1.0 - band.impulsiveness / min_k).clamp(0.0, 1.0),
                 reason: format!(
                     "{} lines are significant (evidence {:.1}) but the band is not \
@@ -135,7 +137,7 @@ pub fn diagnose(
     if let Some(min_rms) = opts.min_band_rms {
         if band.band_rms < min_rms {
             return Diagnosis {
-                kind: FaultKind::None,
+                kind: None,
                 confidence: (1.0 - band.band_rms / min_rms).clamp(0.0, 1.0),
                 reason: format!(
                     "{} lines are significant but the band level {:.4e} is below the \
@@ -167,7 +169,7 @@ pub fn diagnose(
         .map(|h| format!("{}x ({:.1} dB)", h.k, h.snr_db))
         .collect();
     Diagnosis {
-        kind: best.kind,
+        kind: Some(best.kind),
         confidence,
         reason: format!(
             "{} harmonics {} significant (evidence {:.1}, next family {:.1}); {level}",
@@ -214,9 +216,9 @@ mod tests {
     fn verdict(s: &OrderSpectrum) -> (Diagnosis, Vec<FaultFinding>) {
         let opts = DiagnosisOptions::default();
         let mut f: Vec<FaultFinding> = [
-            (FaultKind::Outer, 3.5848),
-            (FaultKind::Inner, 5.4152),
-            (FaultKind::Roller, 2.3568),
+            (Family::Outer, 3.5848),
+            (Family::Inner, 5.4152),
+            (Family::Roller, 2.3568),
         ]
         .into_iter()
         .map(|(k, o)| find_harmonics(s, k, o, &opts))
@@ -233,7 +235,7 @@ mod tests {
         // Inner 1×, 2×, 3×; its 2× (10.83) also lies in outer's 3× window.
         let s = spectrum(&[(5.415, 1.0), (10.83, 0.6), (16.245, 0.4)]);
         let (d, f) = verdict(&s);
-        assert_eq!(d.kind, FaultKind::Inner, "{}", d.reason);
+        assert_eq!(d.kind, Some(Family::Inner), "{}", d.reason);
         assert!(d.confidence > 0.99);
         let outer3 = &f[0].harmonics[2];
         assert_eq!(outer3.explained_by, Some(Explanation::Inner));
@@ -242,10 +244,10 @@ mod tests {
     #[test]
     fn noise_alone_and_lone_high_harmonics_give_none() {
         let (d, _) = verdict(&spectrum(&[]));
-        assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+        assert_eq!(d.kind, None, "{}", d.reason);
         // Only outer's 3× present: higher harmonics alone do not qualify.
         let (d, _) = verdict(&spectrum(&[(10.754, 1.0)]));
-        assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+        assert_eq!(d.kind, None, "{}", d.reason);
     }
 
     #[test]
@@ -256,7 +258,7 @@ mod tests {
         let bsf = 2.3568;
         let s = spectrum(&[(2.0 * bsf, 1.0), (0.983 * bsf, 0.1)]);
         let (d, f) = verdict(&s);
-        assert_eq!(d.kind, FaultKind::Roller, "{}", d.reason);
+        assert_eq!(d.kind, Some(Family::Roller), "{}", d.reason);
         let two = &f[2].harmonics[1];
         assert!(
             (two.found_order - 2.0 * bsf).abs() <= RES,
@@ -280,7 +282,7 @@ mod tests {
         // and 2.0 … 4.0 are shaft lines too.
         let s = spectrum(&[(2.0, 1.0), (3.0, 1.0), (4.0, 1.0), (7.0, 1.0)]);
         let (d, f) = verdict(&s);
-        assert_eq!(d.kind, FaultKind::None, "{}", d.reason);
+        assert_eq!(d.kind, None, "{}", d.reason);
         assert_eq!(f[2].harmonics[2].explained_by, Some(Explanation::Shaft));
     }
 
@@ -291,13 +293,13 @@ mod tests {
             min_band_rms: Some(2.0),
             ..DiagnosisOptions::default()
         };
-        let mut f: Vec<FaultFinding> = vec![find_harmonics(&s, FaultKind::Outer, 3.5848, &opts)];
+        let mut f: Vec<FaultFinding> = vec![find_harmonics(&s, Family::Outer, 3.5848, &opts)];
         let band = Evidence {
             impulsiveness: 5.0,
             band_rms: 1.0,
         };
         let d = diagnose(&mut f, band, RES, &opts);
-        assert_eq!(d.kind, FaultKind::None);
+        assert_eq!(d.kind, None);
         assert!(d.reason.contains("healthy limit"));
     }
 }

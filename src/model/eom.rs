@@ -7,13 +7,14 @@ mod sample_batch;
 
 pub(crate) use derivative::approach_m;
 
+use crate::bearing::Family;
 use crate::speed::{ShaftState, SpeedProfile};
 
 use super::contact::{ContactLaw, DepthRule};
 use super::fault::{FaultGeometry, ROLLER_INNER_CONTACT_RAD};
 use super::roller_loop::RollerSet;
 use super::variant::{FaultKinematics, LoadPath, ShaftCoupling, Unbalance};
-use super::{Fault, FaultKind, ModelError, ModelParams, ModelRules, Side, Variant};
+use super::{Fault, ModelError, ModelParams, ModelRules, Side, Variant};
 use crate::speed::trig::sin_cos;
 
 /// How the fault's angular reference moves, resolved once at construction.
@@ -131,26 +132,26 @@ impl BearingModel {
         let (sin_c, cos_c) = fault.centre_angle_rad.sin_cos();
         let paper = rules.kinematics == FaultKinematics::Paper;
         // Eqs. 11, 13, 15 as the ratio of roller 1's angle to the shaft angle.
-        let roller_ratio = match (fault.kind, paper) {
-            (FaultKind::Inner, true) => orders.inner_relative(),
-            (FaultKind::Roller, true) => orders.bsf,
+        let roller_ratio = match (fault.family, paper) {
+            (Some(Family::Inner), true) => orders.inner_relative(),
+            (Some(Family::Roller), true) => orders.bsf,
             _ => orders.ftf,
         };
-        let motion = match (fault.kind, paper) {
-            (FaultKind::None, _) => FaultMotion::None,
-            (FaultKind::Outer, _) | (FaultKind::Inner, true) => FaultMotion::FixedRace {
+        let motion = match (fault.family, paper) {
+            (None, _) => FaultMotion::None,
+            (Some(Family::Outer), _) | (Some(Family::Inner), true) => FaultMotion::FixedRace {
                 cos_centre: cos_c,
                 sin_centre: sin_c,
             },
-            (FaultKind::Inner, false) => FaultMotion::TurningRace {
+            (Some(Family::Inner), false) => FaultMotion::TurningRace {
                 cos_centre0: cos_c,
                 sin_centre0: sin_c,
             },
-            (FaultKind::Roller, true) => FaultMotion::RollerPosition {
+            (Some(Family::Roller), true) => FaultMotion::RollerPosition {
                 cos_phase0: cos_c,
                 sin_phase0: sin_c,
             },
-            (FaultKind::Roller, false) => FaultMotion::RollerSpin {
+            (Some(Family::Roller), false) => FaultMotion::RollerSpin {
                 cos_phase0: cos_c,
                 sin_phase0: sin_c,
             },

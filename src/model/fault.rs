@@ -9,35 +9,21 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use super::{ModelError, ModelParams, Side};
+use super::{FaultKinematics, ModelError, ModelParams, Side};
+use crate::bearing::{Family, FaultLine};
 
 /// Angle of the load-zone centre, rad: the bottom of the bearing, θ = 3π/2,
 /// for the paper's sign convention (outer ring pushed up by F, δ from Eq. 6;
 /// `docs/paper-notes.md`, "Fault kinematics").
 pub const LOAD_ZONE_CENTRE_RAD: f64 = 3.0 * FRAC_PI_2;
 
-/// Where the fault is.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FaultKind {
-    /// Healthy bearing: no fault anywhere.
-    #[default]
-    None,
-    /// Outer-race fault (Sec. 2.3.1).
-    Outer,
-    /// Inner-race fault (Sec. 2.3.2).
-    Inner,
-    /// Rolling-element fault on roller 1 (Sec. 2.3.3).
-    Roller,
-}
-
-/// A fault: kind, size, which bearing, and its angular position.
+/// A fault: family, size, which bearing, and its angular position.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fault {
-    /// Where the fault is.
-    pub kind: FaultKind,
-    /// Fault size L0 (the groove's width along the race), m; ignored for
-    /// [`FaultKind::None`]. A simulation's `fault_size_mm`.
+    /// Where the fault is; `None` for a healthy bearing.
+    pub family: Option<Family>,
+    /// Fault size L0 (the groove's width along the race), m; ignored for a
+    /// healthy bearing. A simulation's `fault_size_mm`.
     pub size_m: f64,
     /// Which bearing carries it.
     pub bearing: Side,
@@ -51,29 +37,31 @@ impl Fault {
     /// A healthy bearing.
     pub fn healthy() -> Self {
         Self {
-            kind: FaultKind::None,
+            family: None,
             size_m: 0.0,
             bearing: Side::Right,
             centre_angle_rad: LOAD_ZONE_CENTRE_RAD,
         }
     }
 
-    /// A fault of `kind` and size `size_m` on the right bearing at the
+    /// A fault of `family` (a [`Family`], or an `Option` of one: `None` is
+    /// a healthy bearing) and size `size_m` on the right bearing at the
     /// default angle: the load-zone centre for ring faults, 0 for a roller
     /// (Sec. 2.3.3).
-    pub fn new(kind: FaultKind, size_m: f64) -> Self {
+    pub fn new(family: impl Into<Option<Family>>, size_m: f64) -> Self {
+        let family = family.into();
         Self {
-            kind,
+            family,
             size_m,
             bearing: Side::Right,
-            centre_angle_rad: Self::default_centre_angle_rad(kind),
+            centre_angle_rad: Self::default_centre_angle_rad(family),
         }
     }
 
-    /// Default θ_c of each kind.
-    pub fn default_centre_angle_rad(kind: FaultKind) -> f64 {
-        match kind {
-            FaultKind::Roller => 0.0,
+    /// Default θ_c of each family (and of a healthy bearing).
+    pub fn default_centre_angle_rad(family: Option<Family>) -> f64 {
+        match family {
+            Some(Family::Roller) => 0.0,
             _ => LOAD_ZONE_CENTRE_RAD,
         }
     }
@@ -100,9 +88,9 @@ impl Fault {
         if !self.centre_angle_rad.is_finite() {
             return Err(invalid("fault_angle_deg", "must be a finite angle".into()));
         }
-        if self.kind == FaultKind::None {
+        let Some(family) = self.family else {
             return Ok(FaultGeometry::NONE);
-        }
+        };
         let l0 = self.size_m;
         let d = params.geometry.roller_diameter_m;
         let rg = params.rings.roller_section_radius_m;
@@ -124,10 +112,10 @@ impl Fault {
             ));
         }
         // The race or roller radius the arc is measured on (Eqs. 10, 12, 14).
-        let radius_m = match self.kind {
-            FaultKind::Outer => params.rings.outer_ring_radius_m,
-            FaultKind::Inner => params.rings.inner_ring_radius_m,
-            FaultKind::Roller | FaultKind::None => 0.5 * d,
+        let radius_m = match family {
+            Family::Outer => params.rings.outer_ring_radius_m,
+            Family::Inner => params.rings.inner_ring_radius_m,
+            Family::Roller => 0.5 * d,
         };
         let half = 0.5 * l0;
         let arc_rad = 2.0 * (half / radius_m).asin();
@@ -136,6 +124,18 @@ impl Fault {
             arc_rad,
             cos_half_arc: (0.5 * arc_rad).cos(),
         })
+    }
+}
+
+/// The line a fault of `family` shows under `kinematics`: a roller defect
+/// at its spin order under the paper's rule, at 2 × BSF when it strikes
+/// both races (`docs/paper-notes.md`, "Fault kinematics").
+pub fn fault_line(family: Family, kinematics: FaultKinematics) -> FaultLine {
+    match (family, kinematics) {
+        (Family::Outer, _) => FaultLine::Outer,
+        (Family::Inner, _) => FaultLine::Inner,
+        (Family::Roller, FaultKinematics::Paper) => FaultLine::RollerSpin,
+        (Family::Roller, FaultKinematics::Physical) => FaultLine::RollerBothRaces,
     }
 }
 

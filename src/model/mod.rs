@@ -4,7 +4,9 @@
 //! - [`ModelParams`]: SI parameters (Tables 1–3); [`ModelParams::crh_axlebox`]
 //!   is the paper's bearing with the corrections of `docs/paper-notes.md`, and
 //!   [`ModelParams::from_bearing_file`] reads the bearing file's tables.
-//! - [`Fault`]: none, outer, inner or roller, with size, bearing and angle.
+//! - [`Fault`]: a [`crate::bearing::Family`] (or none), with size, bearing
+//!   and angle; [`fault_line`] the line it shows under each variant's
+//!   kinematics.
 //! - [`Variant`]: [`Variant::Paper`] (as published) or
 //!   [`Variant::Consistent`] (reciprocal coupling, load through the rollers,
 //!   exact unbalance, physical fault kinematics); see `docs/model.md`.
@@ -37,8 +39,8 @@ pub use eom::{BearingModel, SampledBearings};
 pub use equilibrium::{Equilibrium, EQUILIBRIUM_RELATIVE_FORCE_TOL};
 pub use error::ModelError;
 pub use fault::{
-    fault_depth_m, Fault, FaultGeometry, FaultKind, LOAD_ZONE_CENTRE_RAD, ROLLER_INNER_CONTACT_RAD,
-    ROLLER_OUTER_CONTACT_RAD,
+    fault_depth_m, fault_line, Fault, FaultGeometry, LOAD_ZONE_CENTRE_RAD,
+    ROLLER_INNER_CONTACT_RAD, ROLLER_OUTER_CONTACT_RAD,
 };
 pub use modes::LinearMode;
 pub use outputs::{

@@ -5,9 +5,9 @@ use std::f64::consts::{PI, TAU};
 
 use super::contact::{roller_load, ContactLaw};
 use super::eom::approach_m;
-use super::fault::FaultKind;
 use super::variant::FaultKinematics;
 use super::{BearingModel, Side, MAX_ROLLERS, STATE_LEN};
+use crate::bearing::Family;
 use crate::speed::RAD_S_PER_RPM;
 
 /// The channels of one bearing.
@@ -196,24 +196,24 @@ impl BearingModel {
         let step = TAU / n0 as f64;
         let physical = self.rules().kinematics == FaultKinematics::Physical;
         // (k, base, spacing): events at k·φ = base + n·spacing.
-        let (k, base, spacing) = match fault.kind {
-            FaultKind::None => return Vec::new(),
-            FaultKind::Outer => (orders.ftf, fault.centre_angle_rad, step),
-            FaultKind::Inner if physical => {
+        let (k, base, spacing) = match fault.family {
+            None => return Vec::new(),
+            Some(Family::Outer) => (orders.ftf, fault.centre_angle_rad, step),
+            Some(Family::Inner) if physical => {
                 (orders.inner_relative(), -fault.centre_angle_rad, step)
             }
-            FaultKind::Inner => (orders.inner_relative(), fault.centre_angle_rad, step),
-            FaultKind::Roller => (orders.bsf, 0.5 * PI - fault.centre_angle_rad, PI),
+            Some(Family::Inner) => (orders.inner_relative(), fault.centre_angle_rad, step),
+            Some(Family::Roller) => (orders.bsf, 0.5 * PI - fault.centre_angle_rad, PI),
         };
         let label = |n: i64| -> (usize, PassageContact) {
-            match fault.kind {
-                FaultKind::Roller if n.rem_euclid(2) == 0 => (1, PassageContact::InnerRace),
-                FaultKind::Roller => (1, PassageContact::OuterRace),
-                FaultKind::Inner if physical => (
+            match fault.family {
+                Some(Family::Roller) if n.rem_euclid(2) == 0 => (1, PassageContact::InnerRace),
+                Some(Family::Roller) => (1, PassageContact::OuterRace),
+                Some(Family::Inner) if physical => (
                     n.rem_euclid(n0 as i64) as usize + 1,
                     PassageContact::InnerRace,
                 ),
-                FaultKind::Inner => (
+                Some(Family::Inner) => (
                     (-n).rem_euclid(n0 as i64) as usize + 1,
                     PassageContact::InnerRace,
                 ),

@@ -6,7 +6,7 @@ use std::f64::consts::{PI, TAU};
 
 use super::contact::DepthRule;
 use super::eom::FaultMotion;
-use super::{BearingModel, FaultKind};
+use super::BearingModel;
 
 /// How often the speed is read to find its maximum over an integration, Hz.
 /// Between two reads a smooth profile can rise above the larger by about
@@ -19,7 +19,7 @@ impl BearingModel {
     /// Whether the model has fault edges: any fault (a validated fault has a
     /// positive depth).
     pub(crate) fn has_fault_edges(&self) -> bool {
-        self.fault().kind != FaultKind::None
+        self.fault().family.is_some()
     }
 
     /// Which rollers of the faulty bearing are over the fault at `t_s`, as a
@@ -127,6 +127,7 @@ impl BearingModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bearing::Family;
     use crate::model::{Fault, ModelParams, Side, Variant};
     use crate::speed::{Eq25, Eq25Variant, SpeedProfile};
 
@@ -144,7 +145,7 @@ mod tests {
     #[test]
     fn testing_the_rollers_near_the_fault_gives_the_whole_mask() {
         for variant in Variant::BOTH {
-            for kind in [FaultKind::Outer, FaultKind::Inner] {
+            for kind in [Family::Outer, Family::Inner] {
                 // The sweeps' smallest and largest sizes, on either bearing,
                 // at the load-zone centre and at an arbitrary angle.
                 for (size_m, side, angle_rad) in [
@@ -170,10 +171,14 @@ mod tests {
                     for k in 0..400_000 {
                         let t_s = 2.5 + 5e-6 * k as f64 + 3.7e-8;
                         let mask = m.fault_edge_piece(t_s);
-                        assert_eq!(mask, full_mask(&m, t_s), "{variant:?} {kind:?} {t_s}");
+                        assert_eq!(mask, full_mask(&m, t_s), "{} {kind} {t_s}", variant.name());
                         covered += usize::from(mask != 0);
                     }
-                    assert!(covered > 0, "{variant:?} {kind:?}: never over the fault");
+                    assert!(
+                        covered > 0,
+                        "{} {kind}: never over the fault",
+                        variant.name()
+                    );
                 }
             }
         }
@@ -192,7 +197,7 @@ mod tests {
         let speed_rpm = 2000.0;
         let speed_rad_s = speed_rpm * TAU / 60.0;
         for variant in Variant::BOTH {
-            for kind in [FaultKind::Outer, FaultKind::Inner, FaultKind::Roller] {
+            for kind in Family::ALL {
                 let m = BearingModel::new(
                     ModelParams::crh_axlebox(),
                     Fault::new(kind, 2e-4),
@@ -220,7 +225,7 @@ mod tests {
                     }
                     before = now;
                 }
-                let what = format!("{variant:?} {kind:?}");
+                let what = format!("{} {kind}", variant.name());
                 assert!(shortest_s.is_finite(), "{what}: no whole passage seen");
                 assert!(
                     (shortest_s - predicted_s).abs() <= 2.0 * PASSAGE_SCAN_S,
@@ -243,7 +248,7 @@ mod tests {
         assert_eq!(healthy.shortest_fault_passage_s(100.0), None);
         let faulty = BearingModel::new(
             ModelParams::crh_axlebox(),
-            Fault::new(FaultKind::Outer, 1e-3),
+            Fault::new(Family::Outer, 1e-3),
             Variant::Paper,
             SpeedProfile::Constant { speed_rpm: 1000.0 },
         )

@@ -14,7 +14,7 @@ mod speed;
 mod summary;
 
 pub use charts::{Chart, RunCharts};
-pub use checks::{case_family, evaluate, Results};
+pub use checks::{evaluate, Results};
 pub use error::ReplicationError;
 pub use level::{apply_level_gates, LevelSpectrum};
 pub use outcome::{

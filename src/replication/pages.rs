@@ -3,10 +3,10 @@
 use std::path::Path;
 
 use super::charts::method_name;
-use super::checks::case_family;
 use super::outcome::{CaseOutcome, CheckOutcome};
 use super::ReplicationError;
-use crate::case::{Case, CheckKind, Family, Metric};
+use crate::bearing::{fault_name, Family};
+use crate::case::{Case, CheckKind, Metric};
 use crate::model::Variant;
 use crate::report::html::{index_page, write_html, Heading, Page, ResultRow, SearchCells, Status};
 use crate::report::{
@@ -97,7 +97,7 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
     if case.sweep.fault_sizes_mm.len() < 2 {
         return Ok(None);
     }
-    let family = case_family(case).unwrap_or(Family::Outer);
+    let family = case.simulation.fault.unwrap_or(Family::Outer);
     let data: Vec<SweepData> = [Variant::Paper, Variant::Consistent]
         .into_iter()
         .map(|variant| {
@@ -227,7 +227,7 @@ pub fn write_pages(
                     a.band_hz.1,
                     method_name(a.method),
                     a.revolutions,
-                    a.diagnosis.kind.name(),
+                    fault_name(a.diagnosis.kind),
                     a.diagnosis.reason,
                     sa.level_gate.as_ref().map_or(String::new(), |g| format!(
                         " (level gate: {})",

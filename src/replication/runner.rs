@@ -8,7 +8,7 @@ use std::sync::Mutex;
 use super::charts::RunCharts;
 use super::outcome::{RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
 use super::schedule::{jobs, Queue, Task};
-use super::speed::{estimate_speed, fault_family};
+use super::speed::estimate_speed;
 use super::ReplicationError;
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
 use crate::model::SampledBearings;
@@ -295,7 +295,7 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
                     &orders,
                     sim.speed(),
                     case.analysis.fit_degree,
-                    fault_family(spec.fault, spec.variant),
+                    spec.fault_line().map(Into::into),
                 )?;
                 (est.profile, Some(est.comparison))
             }

@@ -2,8 +2,7 @@
 
 use super::outcome::SpeedComparison;
 use super::ReplicationError;
-use crate::bearing::CharacteristicOrders;
-use crate::model::{FaultKind, Variant};
+use crate::bearing::{CharacteristicOrders, FaultLine};
 use crate::speed::SpeedProfile;
 use crate::tracker::{track, Family, TrackerOptions};
 
@@ -43,22 +42,23 @@ pub fn scored_rel_rms(time_s: &[f64], a: &[f64], truth: &[f64], duration_s: f64)
     }
 }
 
-/// The fault family a simulated record carries, for the tracker's comb.
+/// The tracker's comb family of a fault line.
 ///
 /// The paper's speed curves were extracted from seeded-fault records, so the
 /// family is known there, and it must be: in the paper variant the record
 /// holds only the fault's own comb, and the fault families are scale copies
 /// of each other (a BPFI comb at speed s is a 2×BSF comb at 1.731 s), so
 /// the record alone does not fix the speed (`docs/validation_speed.md`).
-/// The roller family is the line the variant produces: BSF under the
-/// paper's literal rule, 2×BSF with physical kinematics (`docs/paper-notes.md`).
-pub fn fault_family(kind: FaultKind, variant: Variant) -> Option<Family> {
-    match (kind, variant) {
-        (FaultKind::None, _) => None,
-        (FaultKind::Outer, _) => Some(Family::Outer),
-        (FaultKind::Inner, _) => Some(Family::Inner),
-        (FaultKind::Roller, Variant::Paper) => Some(Family::RollerSpin),
-        (FaultKind::Roller, Variant::Consistent) => Some(Family::RollerBothRaces),
+/// The roller line is the one the variant produces
+/// ([`crate::simulation::SimulationSpec::fault_line`]).
+impl From<FaultLine> for Family {
+    fn from(line: FaultLine) -> Self {
+        match line {
+            FaultLine::Outer => Family::Outer,
+            FaultLine::Inner => Family::Inner,
+            FaultLine::RollerSpin => Family::RollerSpin,
+            FaultLine::RollerBothRaces => Family::RollerBothRaces,
+        }
     }
 }
 

@@ -1,7 +1,8 @@
 //! [`analyze`]: the whole order-ratio analysis of one record.
 
 use crate::bearing::CharacteristicOrders;
-use crate::diagnosis::{diagnose, find_harmonics, Diagnosis, Evidence, FaultFinding, FaultKind};
+use crate::bearing::Family;
+use crate::diagnosis::{diagnose, find_harmonics, Diagnosis, Evidence, FaultFinding};
 use crate::speed::SpeedProfile;
 
 use super::angle::{resample_to_angle, AngleTrack};
@@ -321,14 +322,10 @@ pub fn analyze(
         }
     };
 
-    let mut faults: Vec<FaultFinding> = [
-        (FaultKind::Outer, orders.bpfo),
-        (FaultKind::Inner, orders.bpfi),
-        (FaultKind::Roller, orders.bsf),
-    ]
-    .into_iter()
-    .map(|(kind, o)| find_harmonics(&spectrum, kind, o, &opts.diagnosis))
-    .collect();
+    let mut faults: Vec<FaultFinding> = Family::ALL
+        .into_iter()
+        .map(|f| find_harmonics(&spectrum, f, f.order(orders), &opts.diagnosis))
+        .collect();
     let diagnosis = diagnose(
         &mut faults,
         evidence,

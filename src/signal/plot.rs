@@ -91,7 +91,7 @@ fn draw(file: &Path, a: &Analysis, orders: &CharacteristicOrders) -> Result<(), 
         "Envelope order spectrum ({method}), band {:.0}–{:.0} Hz — verdict: {}",
         a.band_hz.0,
         a.band_hz.1,
-        a.diagnosis.kind.name()
+        crate::bearing::fault_name(a.diagnosis.kind)
     );
     let mut chart = ChartBuilder::on(&root)
         .caption(title, (FONT, 20))

@@ -1,7 +1,8 @@
 //! What to simulate: the `[simulation]` table of a case file, or the flags of
 //! `axlebox simulate`. File units follow the paper (mm, rpm, Hz, s).
 
-use crate::model::{FaultKind, Side, Variant};
+use crate::bearing::{Family, FaultLine};
+use crate::model::{fault_line, Side, Variant};
 use crate::solver::Method;
 use crate::speed::SpeedSpec;
 
@@ -69,8 +70,9 @@ pub struct SimulationSpec {
     /// Model variant.
     #[serde(default)]
     pub variant: Variant,
-    /// Fault type.
-    pub fault: FaultKind,
+    /// Fault family, or `"none"` for a healthy bearing.
+    #[serde(with = "crate::bearing::or_none")]
+    pub fault: Option<Family>,
     /// Fault width L0, mm (ignored for a healthy bearing).
     #[serde(default = "default_fault_size_mm")]
     pub fault_size_mm: f64,
@@ -96,6 +98,15 @@ pub struct SimulationSpec {
     /// Seed of every random draw (noise).
     #[serde(default)]
     pub seed: u64,
+}
+
+impl SimulationSpec {
+    /// The line this run's fault shows under its variant's kinematics
+    /// (`None` when healthy).
+    pub fn fault_line(&self) -> Option<FaultLine> {
+        self.fault
+            .map(|f| fault_line(f, self.variant.rules().kinematics))
+    }
 }
 
 fn default_fault_size_mm() -> f64 {

@@ -4,7 +4,8 @@
 use super::channels::{ChannelInfo, CHANNELS};
 use super::{RecordSummary, Simulation, SimulationSpec};
 use crate::bearing::CharacteristicOrders;
-use crate::model::{FaultKind, Variant};
+use crate::bearing::Family;
+use crate::model::{fault_line, Variant};
 
 /// Points per second at which the speed profile is tabulated in the sidecar:
 /// enough to redraw any profile of this crate, small beside the record.
@@ -34,8 +35,9 @@ pub struct Sidecar {
 /// What the record contains, for checking an analysis.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct Truth {
-    /// Fault kind.
-    pub fault: FaultKind,
+    /// Fault family, or `"none"`.
+    #[serde(with = "crate::bearing::or_none")]
+    pub fault: Option<Family>,
     /// Fault width, mm (0 when healthy).
     pub fault_size_mm: f64,
     /// Kinematic orders of the bearing (Eqs. 22–24, BSF sign-corrected).
@@ -72,19 +74,14 @@ pub struct SolverSummary {
     pub max_step_s: f64,
 }
 
-/// The order of the line a fault of `kind` produces under `variant`.
+/// The order of the line a fault of `family` shows under `variant` (`None`
+/// when healthy).
 pub fn expected_fault_order(
-    kind: FaultKind,
+    family: Option<Family>,
     variant: Variant,
     orders: &CharacteristicOrders,
 ) -> Option<f64> {
-    match (kind, variant) {
-        (FaultKind::None, _) => None,
-        (FaultKind::Outer, _) => Some(orders.bpfo),
-        (FaultKind::Inner, _) => Some(orders.bpfi),
-        (FaultKind::Roller, Variant::Paper) => Some(orders.bsf),
-        (FaultKind::Roller, Variant::Consistent) => Some(2.0 * orders.bsf),
-    }
+    family.map(|f| fault_line(f, variant.rules().kinematics).order(orders))
 }
 
 impl Sidecar {
@@ -105,7 +102,7 @@ impl Sidecar {
                 (lo.min(p[1]), hi.max(p[1]))
             });
         let orders = sim.orders();
-        let healthy = spec.fault == FaultKind::None;
+        let healthy = spec.fault.is_none();
         let fault_passages_s = sim
             .model()
             .fault_passages(0.0, spec.duration_s)

@@ -9,7 +9,8 @@
 
 use std::collections::{HashMap, HashSet};
 
-use crate::model::{FaultKind, Side, Variant};
+use crate::bearing::{fault_name, Family};
+use crate::model::{Side, Variant};
 use crate::simulation::{NoiseEnvelope, NoiseSpec, SimulationSpec};
 use crate::speed::SpeedSpec;
 
@@ -31,8 +32,12 @@ pub struct Axes {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<Vec<SpeedSpec>>,
     /// Fault kinds (`"none"` is the healthy bearing).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fault: Option<Vec<FaultKind>>,
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        with = "crate::bearing::or_none::list"
+    )]
+    pub fault: Option<Vec<Option<Family>>>,
     /// Fault widths L0, mm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fault_size_mm: Option<Vec<f64>>,
@@ -154,7 +159,7 @@ impl Axis {
             Axis::Bearing => p.bearing.clone(),
             Axis::Variant => serde_name(&p.variant),
             Axis::Speed => p.speed.clone(),
-            Axis::Fault => serde_name(&p.fault),
+            Axis::Fault => fault_name(p.fault).to_string(),
             Axis::FaultSize => p
                 .fault_size_mm
                 .map_or_else(|| "healthy".into(), |s| s.to_string()),
@@ -200,7 +205,9 @@ impl Axes {
         let bearings = listed("bearing", &self.bearing, &base.bearing, |b| b.clone())?;
         let variants = listed("variant", &self.variant, &base.variant, serde_name)?;
         let speeds = listed("speed", &self.speed, &base.speed, speed_label)?;
-        let faults = listed("fault", &self.fault, &base.fault, serde_name)?;
+        let faults = listed("fault", &self.fault, &base.fault, |f| {
+            fault_name(*f).to_string()
+        })?;
         let sizes = listed(
             "fault_size_mm",
             &self.fault_size_mm,
@@ -244,7 +251,7 @@ impl Axes {
                 rest /= n;
             }
             let fault = faults[digits[3]];
-            let healthy = fault == FaultKind::None;
+            let healthy = fault.is_none();
             let mut spec = base.clone();
             spec.bearing = bearings[digits[0]].clone();
             spec.variant = variants[digits[1]];

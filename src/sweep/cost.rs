@@ -30,7 +30,8 @@
 
 use std::collections::HashMap;
 
-use crate::model::{FaultKind, Variant};
+use crate::bearing::Family;
+use crate::model::Variant;
 use crate::simulation::{Simulation, CHANNEL_COUNT};
 use crate::solver::{steps_forced_by_pieces, Method};
 
@@ -142,7 +143,7 @@ impl Physics {
         let spec = sim.spec();
         let duration_s = spec.duration_s;
         let model = sim.model();
-        let passages = if spec.fault == FaultKind::None {
+        let passages = if spec.fault.is_none() {
             0.0
         } else {
             model.fault_passages(0.0, duration_s).len() as f64
@@ -159,10 +160,10 @@ impl Physics {
                 let ((a, b), per_passage) = match spec.variant {
                     Variant::Paper => {
                         let k = match spec.fault {
-                            FaultKind::Outer => PAPER_ATTEMPTS_PER_PASSAGE[0],
-                            FaultKind::Inner => PAPER_ATTEMPTS_PER_PASSAGE[1],
-                            FaultKind::Roller => PAPER_ATTEMPTS_PER_PASSAGE[2],
-                            FaultKind::None => 0.0,
+                            Some(Family::Outer) => PAPER_ATTEMPTS_PER_PASSAGE[0],
+                            Some(Family::Inner) => PAPER_ATTEMPTS_PER_PASSAGE[1],
+                            Some(Family::Roller) => PAPER_ATTEMPTS_PER_PASSAGE[2],
+                            None => 0.0,
                         };
                         (PAPER_ATTEMPTS_PER_CAPPED_STEP, k)
                     }

@@ -4,7 +4,7 @@
 
 use std::io::Write as _;
 
-use crate::diagnosis::FaultKind as Verdict;
+use crate::bearing::{fault_name, Family};
 use crate::io::AtomicFile;
 
 use super::axes::Axis;
@@ -78,7 +78,11 @@ pub fn manifest_row(doc: &RecordDoc) -> Vec<String> {
     let tracker = doc.analysis.as_ref().and_then(|a| a.tracker.as_ref());
     let found = |k: usize| {
         orders
-            .and_then(|o| o.families.iter().find(|f| f.family == doc.labels.verdict))
+            .and_then(|o| {
+                o.families
+                    .iter()
+                    .find(|f| Some(f.family) == doc.labels.verdict)
+            })
             .and_then(|f| f.found_orders.get(k).copied().flatten())
     };
     vec![
@@ -93,7 +97,7 @@ pub fn manifest_row(doc: &RecordDoc) -> Vec<String> {
         num(p.snr_db),
         p.replicate.map_or_else(String::new, |r| r.to_string()),
         p.seed.to_string(),
-        doc.labels.verdict.name().to_string(),
+        fault_name(doc.labels.verdict).to_string(),
         num(doc.labels.expected_fault_order),
         format!("records/{}", doc.record.file),
         doc.record.sha256.clone(),
@@ -116,8 +120,8 @@ pub fn manifest_row(doc: &RecordDoc) -> Vec<String> {
 
 /// A verdict as the manifest and report write it (`refused` when the
 /// analysis gave none).
-pub fn verdict_text(v: Option<Verdict>) -> String {
-    v.map_or_else(|| "refused".into(), |v| v.name().into())
+pub fn verdict_text(v: Option<Option<Family>>) -> String {
+    v.map_or("refused", fault_name).into()
 }
 
 /// Writes `manifest.csv` (whole records, plan order) and `timings.csv`

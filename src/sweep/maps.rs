@@ -1,7 +1,7 @@
 //! The numbers behind the report's charts: records grouped by map cell,
 //! the confusion counts, medians, and chart sizes that fit the cells.
 
-use crate::diagnosis::FaultKind as Verdict;
+use crate::bearing::{fault_name, Family, FAULTS_OR_NONE};
 use crate::report::{matrix, Cells, Frame, MatrixChart};
 
 use super::report::MapAxes;
@@ -98,17 +98,12 @@ pub(super) fn grid<'a, T>(
 }
 
 pub(super) fn confusion(orders: &[(&RecordDoc, &OrdersOutcome)]) -> Result<Vec<u8>, SweepError> {
-    const KINDS: [Verdict; 4] = [
-        Verdict::None,
-        Verdict::Outer,
-        Verdict::Inner,
-        Verdict::Roller,
-    ];
-    let labels: Vec<Verdict> = KINDS
+    let labels: Vec<Option<Family>> = FAULTS_OR_NONE
         .into_iter()
         .filter(|k| orders.iter().any(|(d, _)| d.labels.verdict == *k))
         .collect();
-    let mut verdicts: Vec<Option<Verdict>> = KINDS.into_iter().map(Some).collect();
+    // A verdict cell: `None` where the analysis refused.
+    let mut verdicts: Vec<Option<Option<Family>>> = FAULTS_OR_NONE.into_iter().map(Some).collect();
     if orders.iter().any(|(_, o)| o.verdict.is_none()) {
         verdicts.push(None);
     }
@@ -126,7 +121,7 @@ pub(super) fn confusion(orders: &[(&RecordDoc, &OrdersOutcome)]) -> Result<Vec<u
         }
     }
     let columns: Vec<String> = verdicts.iter().map(|v| super::verdict_text(*v)).collect();
-    let rows: Vec<String> = labels.iter().map(|l| l.name().to_string()).collect();
+    let rows: Vec<String> = labels.iter().map(|l| fault_name(*l).to_string()).collect();
     let params = MatrixChart {
         frame: chart_frame(
             "Verdict by label",

@@ -8,14 +8,13 @@
 
 use std::path::Path;
 
-use crate::diagnosis::FaultKind as Verdict;
+use crate::bearing::Family;
 use crate::io::{read_recording, ChannelSelector, ReadOptions};
-use crate::model::{FaultKind, Variant};
 use crate::replication::scored_rel_rms;
 use crate::signal::analyze;
 use crate::simulation::{channel_index, Simulation};
 use crate::speed::SpeedProfile;
-use crate::tracker::{track, Family, SpeedTrack};
+use crate::tracker::{track, SpeedTrack};
 
 use super::analysis::{KnownFault, OrdersRun, SweepAnalysis};
 use crate::case::AnalysedChannel;
@@ -36,8 +35,10 @@ pub struct AnalysisOutcome {
 pub struct OrdersOutcome {
     /// The speed analysed under.
     pub speed: SpeedUsed,
-    /// The verdict; `None` when the analysis refused (see `reason`).
-    pub verdict: Option<Verdict>,
+    /// The verdict: a family or `"none"`; `None` (JSON `null`) when the
+    /// analysis refused (see `reason`).
+    #[serde(with = "crate::bearing::or_none::or_null")]
+    pub verdict: Option<Option<Family>>,
     /// The verdict is the record's label.
     pub correct: bool,
     /// The verdict's confidence, 0..1.
@@ -77,7 +78,7 @@ impl SpeedUsed {
 #[serde(deny_unknown_fields)]
 pub struct FamilyLines {
     /// The family.
-    pub family: Verdict,
+    pub family: Family,
     /// Its theoretical fundamental order.
     pub theory_order: f64,
     /// Orders found for k = 1, 2, 3 (`None` where no finite peak was).
@@ -102,29 +103,6 @@ pub struct TrackerOutcome {
     pub error: Option<String>,
     /// Its warnings.
     pub warnings: Vec<String>,
-}
-
-/// The verdict a perfect analysis gives a record of `fault`.
-pub fn label_verdict(fault: FaultKind) -> Verdict {
-    match fault {
-        FaultKind::None => Verdict::None,
-        FaultKind::Outer => Verdict::Outer,
-        FaultKind::Inner => Verdict::Inner,
-        FaultKind::Roller => Verdict::Roller,
-    }
-}
-
-/// The comb family a seeded fault shows under `variant`: a roller defect
-/// shows BSF under the paper's literal rule and 2×BSF with physical
-/// kinematics.
-fn comb_family(fault: FaultKind, variant: Variant) -> Option<Family> {
-    match (fault, variant) {
-        (FaultKind::None, _) => None,
-        (FaultKind::Outer, _) => Some(Family::Outer),
-        (FaultKind::Inner, _) => Some(Family::Inner),
-        (FaultKind::Roller, Variant::Paper) => Some(Family::RollerSpin),
-        (FaultKind::Roller, Variant::Consistent) => Some(Family::RollerBothRaces),
-    }
 }
 
 fn channel_name(c: AnalysedChannel) -> &'static str {
@@ -159,7 +137,7 @@ pub fn analyse_record(
     let mut estimate: Option<SpeedTrack> = None;
     let tracker = spec.tracks().then(|| {
         let known = match spec.known_fault {
-            KnownFault::Label => comb_family(run.fault, run.variant),
+            KnownFault::Label => run.fault_line().map(Into::into),
             KnownFault::Unknown => None,
         };
         match track(
@@ -186,7 +164,7 @@ pub fn analyse_record(
         fs_hz: rec.fs_hz,
         sim,
         spec,
-        label: label_verdict(run.fault),
+        label: run.fault,
     };
     let orders_outcome = match spec.orders {
         OrdersRun::Off => None,
@@ -234,7 +212,7 @@ struct Input<'a> {
     fs_hz: f64,
     sim: &'a Simulation,
     spec: &'a SweepAnalysis,
-    label: Verdict,
+    label: Option<Family>,
 }
 
 impl Input<'_> {

@@ -12,7 +12,7 @@ use crate::simulation::{
 };
 
 use super::digest::sha256_file;
-use super::outcome::{analyse_record, label_verdict, AnalysisOutcome};
+use super::outcome::{analyse_record, AnalysisOutcome};
 use super::record::{Labels, RecordDoc, RecordFile, SweepStamp, RECORD_FORMAT};
 use super::runlog::thread_cpu_s;
 use super::{Layout, Sweep, Task};
@@ -109,7 +109,7 @@ fn record_doc(
     analysis: Option<AnalysisOutcome>,
 ) -> RecordDoc {
     let sidecar = Sidecar::new(sim, summary);
-    let healthy = task.spec.fault == crate::model::FaultKind::None;
+    let healthy = task.spec.fault.is_none();
     RecordDoc {
         format: RECORD_FORMAT.into(),
         sweep: stamp(sweep),
@@ -121,7 +121,7 @@ fn record_doc(
             fault_size_mm: sidecar.truth.fault_size_mm,
             fault_bearing: (!healthy).then_some(task.spec.fault_bearing),
             expected_fault_order: sidecar.truth.expected_fault_order,
-            verdict: label_verdict(task.spec.fault),
+            verdict: task.spec.fault,
         },
         record: RecordFile {
             file: format!("{}.wav", task.id),

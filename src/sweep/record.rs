@@ -1,8 +1,8 @@
 //! The documents a task leaves: a record's JSON beside its WAV, or a
 //! failure; and the check that tells a whole record from anything else.
 
-use crate::diagnosis::FaultKind as Verdict;
-use crate::model::{FaultKind, Side};
+use crate::bearing::Family;
+use crate::model::Side;
 use crate::simulation::SimulationSpec;
 
 use super::digest::sha256_file;
@@ -28,16 +28,19 @@ pub struct SweepStamp {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Labels {
-    /// Fault kind.
-    pub fault: FaultKind,
+    /// Fault family, or `"none"`.
+    #[serde(with = "crate::bearing::or_none")]
+    pub fault: Option<Family>,
     /// Fault width, mm (0 when healthy).
     pub fault_size_mm: f64,
     /// Faulty bearing (`None` when healthy).
     pub fault_bearing: Option<Side>,
     /// The order of the fault's line in this variant (`None` when healthy).
     pub expected_fault_order: Option<f64>,
-    /// The verdict a perfect analysis gives.
-    pub verdict: Verdict,
+    /// The verdict a perfect analysis gives: the fault's family, or
+    /// `"none"`.
+    #[serde(with = "crate::bearing::or_none")]
+    pub verdict: Option<Family>,
 }
 
 /// The record's WAV.

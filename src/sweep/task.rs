@@ -9,7 +9,9 @@
 //! (little-endian) of the SHA-256 of the sweep seed and the id, unless the
 //! sweep lists its seeds (`axes.seeds`), which are then used as given.
 
-use crate::model::{FaultKind, Side, Variant};
+use crate::bearing::fault_name;
+use crate::bearing::Family;
+use crate::model::{Side, Variant};
 use crate::simulation::SimulationSpec;
 use crate::speed::{BelowZero, SpeedSpec};
 
@@ -36,8 +38,9 @@ pub struct TaskParams {
     pub variant: Variant,
     /// Speed profile, in the command-line form (`poly:500,1500`).
     pub speed: String,
-    /// Fault kind.
-    pub fault: FaultKind,
+    /// Fault family, or `"none"`.
+    #[serde(with = "crate::bearing::or_none")]
+    pub fault: Option<Family>,
     /// Fault width L0, mm; `None` for a healthy bearing.
     pub fault_size_mm: Option<f64>,
     /// Bearing with the fault; `None` for a healthy bearing.
@@ -82,9 +85,9 @@ pub fn task_key(spec: &SimulationSpec, replica: Replica) -> String {
         format!("bearing={}", spec.bearing),
         format!("variant={}", serde_name(&spec.variant)),
         format!("speed={}", speed_label(&spec.speed)),
-        format!("fault={}", serde_name(&spec.fault)),
+        format!("fault={}", fault_name(spec.fault)),
     ];
-    if spec.fault != FaultKind::None {
+    if spec.fault.is_some() {
         lines.push(format!("fault_size_mm={}", spec.fault_size_mm));
         lines.push(format!("fault_bearing={}", serde_name(&spec.fault_bearing)));
         if let Some(angle) = spec.fault_angle_deg {
@@ -175,7 +178,7 @@ mod tests {
         SimulationSpec {
             bearing: "crh-axlebox".into(),
             variant: Variant::Paper,
-            fault: FaultKind::Outer,
+            fault: Some(Family::Outer),
             fault_size_mm: 1.0,
             fault_bearing: Side::Right,
             fault_angle_deg: None,
@@ -228,7 +231,7 @@ mod tests {
             task_key(&other_seed, Replica::Derived(0))
         );
         let mut healthy = spec();
-        healthy.fault = FaultKind::None;
+        healthy.fault = None;
         let mut healthy_other_size = healthy.clone();
         healthy_other_size.fault_size_mm = 3.0;
         healthy_other_size.fault_bearing = Side::Left;
@@ -251,7 +254,7 @@ mod tests {
         s.speed = SpeedSpec::Eq25;
         changed.push(s);
         let mut s = spec();
-        s.fault = FaultKind::Inner;
+        s.fault = Some(Family::Inner);
         changed.push(s);
         let mut s = spec();
         s.fault_size_mm = 0.5;

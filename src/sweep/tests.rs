@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use super::*;
-use crate::model::FaultKind;
+use crate::bearing::Family;
 
 const BASE: &str = r#"
 id = "t"
@@ -42,13 +42,13 @@ fn axes_multiply_in_the_documented_order_and_healthy_tasks_do_not_multiply_by_si
     // none: 2 SNRs × 2 replicates; outer: 2 sizes × 2 SNRs × 2 replicates.
     assert_eq!(s.tasks.len(), 4 + 8);
     let first = &s.tasks[0].params;
-    assert_eq!(first.fault, FaultKind::None);
+    assert_eq!(first.fault, None);
     assert_eq!(first.fault_size_mm, None);
     assert_eq!((first.snr_db, first.replicate), (Some(10.0), Some(0)));
     assert_eq!(s.tasks[1].params.replicate, Some(1));
     assert_eq!(s.tasks[2].params.snr_db, None);
     let outer: Vec<_> = s.tasks[4..].iter().map(|t| &t.params).collect();
-    assert!(outer.iter().all(|p| p.fault == FaultKind::Outer));
+    assert!(outer.iter().all(|p| p.fault == Some(Family::Outer)));
     assert_eq!(outer[0].fault_size_mm, Some(0.5));
     assert_eq!(outer[4].fault_size_mm, Some(1.0));
     for (i, t) in s.tasks.iter().enumerate() {

@@ -1,7 +1,8 @@
 //! Shared by the `model_*` integration tests.
 #![allow(dead_code)]
 
-use axlebox::model::{BearingModel, Fault, FaultKind, ModelParams, Side, Variant};
+use axlebox::bearing::Family;
+use axlebox::model::{BearingModel, Fault, ModelParams, Side, Variant};
 use axlebox::solver::OdeSystem;
 use axlebox::speed::{Eq25, Eq25Variant, SpeedProfile};
 
@@ -57,19 +58,19 @@ pub const FAULT_SIZE_M: f64 = 1e-3;
 /// The fault set-ups the per-sample tests cover: each kind on the right
 /// bearing (the one the cases analyse), an outer fault on the left, and a
 /// healthy pair.
-pub const FAULT_SETUPS: [(FaultKind, Side); 5] = [
-    (FaultKind::Outer, Side::Right),
-    (FaultKind::Inner, Side::Right),
-    (FaultKind::Roller, Side::Right),
-    (FaultKind::Outer, Side::Left),
-    (FaultKind::None, Side::Right),
+pub const FAULT_SETUPS: [(Option<Family>, Side); 5] = [
+    (Some(Family::Outer), Side::Right),
+    (Some(Family::Inner), Side::Right),
+    (Some(Family::Roller), Side::Right),
+    (Some(Family::Outer), Side::Left),
+    (None, Side::Right),
 ];
 
 /// The paper's bearing under Eq. 25 as printed, with a [`FAULT_SIZE_M`]
-/// fault of `kind` on `bearing` (none for [`FaultKind::None`]).
-pub fn eq25_model(variant: Variant, kind: FaultKind, bearing: Side) -> BearingModel {
+/// fault of `kind` on `bearing` (none for [`None`]).
+pub fn eq25_model(variant: Variant, kind: Option<Family>, bearing: Side) -> BearingModel {
     let mut fault = match kind {
-        FaultKind::None => Fault::healthy(),
+        None => Fault::healthy(),
         _ => Fault::new(kind, FAULT_SIZE_M),
     };
     fault.bearing = bearing;

@@ -1,15 +1,16 @@
 //! Checks that compare a metric across runs: `beats-control`,
 //! `above-other` and `grows-with-size`.
 
-use super::{case_family, outcome, Context, Results};
-use crate::case::{Check, Family, Metric};
+use super::{outcome, Context, Results};
+use crate::bearing::Family;
+use crate::case::{Check, Metric};
 use crate::replication::outcome::{CheckOutcome, RunOutcome};
 use crate::replication::rank::spearman;
 use crate::signal::Analysis;
 
 /// The k-th harmonic of `family` in an analysis: (amplitude, snr_db).
 fn harmonic(a: &Analysis, family: Family, k: u32) -> Option<(f64, f64)> {
-    let finding = a.faults.iter().find(|f| f.kind == family.verdict())?;
+    let finding = a.faults.iter().find(|f| f.kind == family)?;
     let h = finding.harmonics.iter().find(|h| h.k == k as usize)?;
     Some((h.amplitude, h.snr_db))
 }
@@ -103,7 +104,7 @@ pub(super) fn above_other_rows(ctx: &Context, check: &Check, all: &Results) -> V
         unreachable!("called for above-other checks")
     };
     let other_runs = all.runs_of(other);
-    let mine = case_family(ctx.case);
+    let mine = ctx.case.simulation.fault;
     ctx.of_variant(*variant)
         .map(|r| {
             let name = format!("{} above {other} ({})", m.label(), ctx.label(r, None));
@@ -111,7 +112,7 @@ pub(super) fn above_other_rows(ctx: &Context, check: &Check, all: &Results) -> V
             let partner = other_runs.and_then(|(oc, rs)| {
                 rs.iter()
                     .find(|p| p.variant == r.variant && p.fault_size_mm == r.fault_size_mm)
-                    .map(|p| (case_family(oc), p))
+                    .map(|p| (oc.simulation.fault, p))
             });
             match (mine, partner) {
                 (Some(f), Some((Some(of), p))) => {
@@ -140,7 +141,7 @@ pub(super) fn grows_rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
     else {
         unreachable!("called for grows-with-size checks")
     };
-    let fam = case_family(ctx.case).unwrap_or(Family::Outer);
+    let fam = ctx.case.simulation.fault.unwrap_or(Family::Outer);
     let rs: Vec<&RunOutcome> = ctx.of_variant(*variant).collect();
     let sizes: Vec<f64> = rs.iter().map(|r| r.fault_size_mm).collect();
     let values: Vec<f64> = rs.iter().map(|r| metric_of(r, fam, *m)).collect();

@@ -11,6 +11,7 @@
 //! lines: or no main line present either).
 
 use super::{no_analysis, outcome, Context};
+use crate::bearing::Family;
 use crate::case::LineCheck;
 use crate::diagnosis::{search_line, Explanation, LineSearch};
 use crate::reference::PaperValues;
@@ -87,7 +88,7 @@ fn judge(
     window: f64,
     opts: &crate::diagnosis::DiagnosisOptions,
 ) -> Option<Judged> {
-    let kind = line.family.verdict();
+    let kind = line.family;
     let finding = a.faults.iter().find(|f| f.kind == kind)?;
     let search_k = |k: usize| {
         search_line(
@@ -103,7 +104,7 @@ fn judge(
     let k = line.k as usize;
     let search = search_k(k);
     let state = Line::of(&search, line.bound);
-    let main_k = kind.main_harmonics();
+    let main_k = crate::diagnosis::main_harmonics(kind);
     let mains = if k > main_k {
         (1..=main_k)
             .map(|j| (j, Line::of(&search_k(j), line.bound)))
@@ -274,8 +275,8 @@ fn paper_simulated(ctx: &Context, line: &LineCheck, paper: &PaperValues) -> Opti
     }
     let p = &paper.simulated_printed;
     Some(match line.family {
-        crate::case::Family::Outer => p.outer_order,
-        crate::case::Family::Inner => p.inner_order,
-        crate::case::Family::Roller => p.roller_order,
+        Family::Outer => p.outer_order,
+        Family::Inner => p.inner_order,
+        Family::Roller => p.roller_order,
     })
 }

@@ -9,8 +9,8 @@ mod verdict;
 pub use levels::metric_of;
 
 use super::outcome::{CheckOutcome, RunOutcome};
-use crate::case::{Case, Check, CheckKind, Family, SpeedSource};
-use crate::model::{FaultKind, Variant};
+use crate::case::{Case, Check, CheckKind, SpeedSource};
+use crate::model::Variant;
 use crate::reference::PaperValues;
 use lines::Expect;
 
@@ -23,16 +23,6 @@ pub struct Results<'a> {
 impl<'a> Results<'a> {
     fn runs_of(&self, id: &str) -> Option<(&'a Case, &'a [RunOutcome])> {
         self.cases.iter().find(|(c, _)| c.id == id).copied()
-    }
-}
-
-/// The family a case's fault belongs to (None for a healthy case).
-pub fn case_family(case: &Case) -> Option<Family> {
-    match case.simulation.fault {
-        FaultKind::Outer => Some(Family::Outer),
-        FaultKind::Inner => Some(Family::Inner),
-        FaultKind::Roller => Some(Family::Roller),
-        FaultKind::None => None,
     }
 }
 

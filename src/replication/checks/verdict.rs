@@ -1,18 +1,18 @@
 //! `diagnosis` checks: the analysis's verdict, with the case's level gate.
 
 use super::{no_analysis, outcome, Context};
-use crate::case::{expected_verdict, CheckKind, SpeedSource};
-use crate::model::{FaultKind, Variant};
+use crate::bearing::{fault_name, Family};
+use crate::case::{CheckKind, SpeedSource};
+use crate::model::Variant;
 use crate::replication::outcome::{CheckOutcome, LevelGate};
 
 pub(super) fn rows(
     ctx: &Context,
     kind: CheckKind,
     variant: Variant,
-    expected: FaultKind,
+    want: Option<Family>,
     source: SpeedSource,
 ) -> Vec<CheckOutcome> {
-    let want = expected_verdict(expected);
     ctx.of_variant(variant)
         .map(|r| {
             let name = format!("verdict ({})", ctx.label(r, Some(source)));
@@ -38,14 +38,14 @@ pub(super) fn rows(
             o.failure = if missing {
                 Some("no healthy control run".into())
             } else if d.kind != want {
-                Some(format!("verdict `{}`", d.kind.name()))
+                Some(format!("verdict `{}`", fault_name(d.kind)))
             } else {
                 None
             };
             o.evidence = format!(
                 "expected `{}`, found `{}` (confidence {:.2}): {}; band level {band_rms:.3e} m/s²; {gate}",
-                want.name(),
-                d.kind.name(),
+                fault_name(want),
+                fault_name(d.kind),
                 d.confidence,
                 d.reason
             );
