@@ -144,21 +144,29 @@ impl Case {
         deps
     }
 
-    /// The (variant, fault size in mm) of every run, in a fixed order.
-    pub fn runs(&self) -> Vec<(Variant, f64)> {
+    /// The simulation of every run: `[simulation]` under each variant and
+    /// fault size of `[sweep]`, variants outermost, in file order.
+    pub fn runs(&self) -> Vec<SimulationSpec> {
+        let base = &self.simulation;
         let variants = if self.sweep.variants.is_empty() {
-            vec![self.simulation.variant]
+            vec![base.variant]
         } else {
             self.sweep.variants.clone()
         };
         let sizes = if self.sweep.fault_sizes_mm.is_empty() {
-            vec![self.simulation.fault_size_mm]
+            vec![base.fault_size_mm]
         } else {
             self.sweep.fault_sizes_mm.clone()
         };
         variants
             .iter()
-            .flat_map(|&v| sizes.iter().map(move |&s| (v, s)))
+            .flat_map(|&variant| {
+                sizes.iter().map(move |&fault_size_mm| SimulationSpec {
+                    variant,
+                    fault_size_mm,
+                    ..base.clone()
+                })
+            })
             .collect()
     }
 }

@@ -99,7 +99,7 @@ pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
     for (i, check) in case.checks.iter().enumerate() {
         let key = |field: &str| format!("checks[{i}].{field}");
         let variant = check.variant();
-        if !runs.iter().any(|(v, _)| *v == variant) {
+        if !runs.iter().any(|run| run.variant == variant) {
             return Err(invalid(
                 key("variant"),
                 format!("`{}` is not among the case's variants", variant.name()),

@@ -117,6 +117,11 @@ pub enum RunRole {
     Other,
 }
 
+/// How a run is named in headings and charts: "paper, L0 = 1 mm".
+pub fn run_label(variant: Variant, fault_size_mm: f64) -> String {
+    format!("{}, L0 = {fault_size_mm} mm", variant.name())
+}
+
 /// One simulated and analysed run of a case.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct RunOutcome {

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use super::charts::method_name;
-use super::outcome::{CaseOutcome, CheckOutcome};
+use super::outcome::{run_label, CaseOutcome, CheckOutcome};
 use super::ReplicationError;
 use crate::bearing::{fault_name, Family};
 use crate::case::{Case, CheckKind, Metric};
@@ -216,7 +216,7 @@ pub fn write_pages(
         for (i, run) in o.runs.iter().enumerate() {
             page.heading(
                 Heading::Subsection,
-                &format!("{}, L0 = {} mm", run.variant.name(), run.fault_size_mm),
+                &run_label(run.variant, run.fault_size_mm),
             );
             for sa in &run.analyses {
                 let a = &sa.analysis;

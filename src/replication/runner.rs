@@ -6,7 +6,7 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::sync::Mutex;
 
 use super::charts::RunCharts;
-use super::outcome::{RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
+use super::outcome::{run_label, RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
 use super::schedule::{jobs, Queue, Task};
 use super::speed::estimate_speed;
 use super::ReplicationError;
@@ -42,15 +42,7 @@ pub fn run_all(
 ) -> Result<Vec<Vec<RunOutcome>>, ReplicationError> {
     let tasks: Vec<Task> = cases
         .iter()
-        .flat_map(|case| {
-            case.runs()
-                .into_iter()
-                .map(move |(variant, fault_size_mm)| Task {
-                    case,
-                    variant,
-                    fault_size_mm,
-                })
-        })
+        .flat_map(|case| case.runs().into_iter().map(move |spec| Task { case, spec }))
         .collect();
     let multi = match opts.progress {
         Progress::Bars => MultiProgress::with_draw_target(ProgressDrawTarget::stderr()),
@@ -90,8 +82,8 @@ pub fn run_all(
                 bar.set_prefix(format!(
                     "{} {} {} mm",
                     first.case.id,
-                    first.variant.name(),
-                    first.fault_size_mm
+                    first.spec.variant.name(),
+                    first.spec.fault_size_mm
                 ));
                 let job_tasks: Vec<&Task> = job.tasks.iter().map(|&i| &tasks[i]).collect();
                 let outs = run_job(&job_tasks, &controls, &bar);
@@ -186,8 +178,7 @@ fn run_job(
     bar: &ProgressBar,
 ) -> Vec<Result<RunOutcome, ReplicationError>> {
     let started = Instant::now();
-    let spec = tasks[0].spec();
-    let simulated = simulate_channel(&spec, tasks[0].case.analysis.channel, bar);
+    let simulated = simulate_channel(&tasks[0].spec, tasks[0].case.analysis.channel, bar);
     // Each run's wall time counts the shared simulation: what the run
     // alone would have taken.
     let sim_s = started.elapsed().as_secs_f64();
@@ -200,8 +191,8 @@ fn run_job(
             let shared = format!(
                 "its simulation is that of {} {} {} mm, which failed",
                 first.case.id,
-                first.variant.name(),
-                first.fault_size_mm
+                first.spec.variant.name(),
+                first.spec.fault_size_mm
             );
             std::iter::once(Err(e))
                 .chain(
@@ -232,8 +223,8 @@ fn run_job(
                             RunRole::Other
                         };
                         let mut run = RunOutcome::new(
-                            task.variant,
-                            task.fault_size_mm,
+                            task.spec.variant,
+                            task.spec.fault_size_mm,
                             (&x, sim.spec().fs_hz),
                             first.analyses,
                             role,
@@ -308,7 +299,7 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
             level_gate: None,
         });
     }
-    let label = format!("{}, L0 = {} mm", task.variant.name(), task.fault_size_mm);
+    let label = run_label(task.spec.variant, task.spec.fault_size_mm);
     let several = case.analysis.speed.is_several();
     let charts = RunCharts {
         label: &label,
@@ -339,7 +330,7 @@ fn refit(
     let case = task.case;
     match (case.analysis.refit, estimated) {
         (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {
-            let mut refit = task.spec();
+            let mut refit = task.spec.clone();
             // The fit may dip below zero at the run's slow ends: the shaft
             // is at rest there.
             refit.speed = SpeedSpec::Polynomial {

@@ -4,25 +4,16 @@
 use std::sync::{Condvar, Mutex, MutexGuard};
 
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
-use crate::model::Variant;
 use crate::simulation::SimulationSpec;
 
-/// One run of a case.
+/// One run of a case: the case and the simulation it analyses (one of
+/// [`Case::runs`]).
 pub(super) struct Task<'a> {
     pub case: &'a Case,
-    pub variant: Variant,
-    pub fault_size_mm: f64,
+    pub spec: SimulationSpec,
 }
 
 impl Task<'_> {
-    /// The simulation this run analyses.
-    pub fn spec(&self) -> SimulationSpec {
-        let mut spec = self.case.simulation.clone();
-        spec.variant = self.variant;
-        spec.fault_size_mm = self.fault_size_mm;
-        spec
-    }
-
     /// Rough CPU cost, s, only to order the queue: per simulation
     /// 0.3 s per simulated second (integrator steps) plus 0.6 µs per output
     /// sample (the per-sample RHS, the analysis), fitted to this machine's
@@ -42,7 +33,7 @@ impl Task<'_> {
 /// when there is no noise (it draws nothing else, `SimulationSpec::seed`),
 /// and the analysed channel.
 fn record_key(task: &Task) -> (SimulationSpec, AnalysedChannel) {
-    let mut spec = task.spec();
+    let mut spec = task.spec.clone();
     if spec.noise.is_none() {
         spec.seed = 0;
     }
@@ -208,8 +199,7 @@ speed = "{speed}"
     fn task(case: &Case) -> Task<'_> {
         Task {
             case,
-            variant: Variant::Paper,
-            fault_size_mm: 1.0,
+            spec: case.simulation.clone(),
         }
     }
 
