@@ -3,8 +3,9 @@
 //! kurtogram, band-pass, squared envelope, computed order tracking,
 //! peaks and verdict. Target: under 2 s on one core.
 
+use axlebox::analysis::{analyze, AnalysisOptions};
 use axlebox::bearing::Preset;
-use axlebox::signal::{analyze, AnalysisOptions, OrderMethod};
+use axlebox::signal::OrderMethod;
 use axlebox::speed::SpeedSpec;
 use axlebox::synth::{synthesize, ImpulseTrain, NoiseLevel, SynthSpec};
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -38,10 +39,8 @@ fn bench(c: &mut Criterion) {
         ("cot", OrderMethod::ComputedOrderTracking),
         ("angle_time", OrderMethod::AngleTime),
     ] {
-        let opts = AnalysisOptions {
-            method,
-            ..AnalysisOptions::default()
-        };
+        let mut opts = AnalysisOptions::default();
+        opts.signal.method = method;
         group.bench_function(name, |b| {
             b.iter(|| analyze(&x, fs_hz, &speed, &orders, &opts).unwrap())
         });

@@ -12,6 +12,7 @@
 use std::path::Path;
 use std::sync::OnceLock;
 
+use axlebox::analysis::analyze;
 use axlebox::bearing::CharacteristicOrders;
 use axlebox::case::{load_case, AnalysedChannel, Case, SpeedSource};
 use axlebox::reference::paper_values;
@@ -19,7 +20,6 @@ use axlebox::replication::{
     analysis_options, apply_level_gates, evaluate, simulate_channel, CheckOutcome, Results,
     RunOutcome, RunRole, SourcedAnalysis,
 };
-use axlebox::signal::analyze;
 use axlebox::speed::{SpeedProfile, Tabulated};
 use indicatif::ProgressBar;
 

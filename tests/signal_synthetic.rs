@@ -4,9 +4,10 @@
 //! true speed the analysis must find the main line within 0.1 % and name
 //! the right family; healthy signals must give `none`.
 
+use axlebox::analysis::{analyze, Analysis, AnalysisOptions};
 use axlebox::bearing::Family;
 use axlebox::bearing::{CharacteristicOrders, Preset};
-use axlebox::signal::{analyze, Analysis, AnalysisOptions, OrderMethod};
+use axlebox::signal::OrderMethod;
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile};
 use axlebox::synth::{synthesize, ImpulseTrain, Modulation, NoiseLevel, ShaftHarmonic, SynthSpec};
 
@@ -71,10 +72,8 @@ fn record(impulses: Vec<ImpulseTrain>, speed: &SpeedProfile, seed: u64) -> Vec<f
 }
 
 fn analysed(samples: &[f64], speed: &SpeedProfile, method: OrderMethod) -> Analysis {
-    let opts = AnalysisOptions {
-        method,
-        ..AnalysisOptions::default()
-    };
+    let mut opts = AnalysisOptions::default();
+    opts.signal.method = method;
     analyze(samples, FS_HZ, speed, &orders(), &opts).unwrap()
 }
 
@@ -137,7 +136,7 @@ fn angle_time_method_finds_the_same_fault() {
     let speed = run_up();
     let x = record(vec![train(bpfo, None)], &speed, 41);
     let a = analysed(&x, &speed, OrderMethod::AngleTime);
-    assert_eq!(a.method, OrderMethod::AngleTime);
+    assert_eq!(a.signal.method, OrderMethod::AngleTime);
     let err = check(&a, Family::Outer, 1, bpfo);
     println!("outer, angle-time: 1x error {:+.4} %", 100.0 * err);
 }
@@ -187,7 +186,7 @@ fn load_zone_modulation_is_told_from_a_fault_by_level() {
     );
 
     // Healthy limit: ten times the healthy band level, far below the fault's.
-    let limit = 10.0 * plain.evidence.band_rms;
+    let limit = 10.0 * plain.signal.evidence.band_rms;
     let gated = AnalysisOptions {
         diagnosis: axlebox::diagnosis::DiagnosisOptions {
             min_band_rms: Some(limit),

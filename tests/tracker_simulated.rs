@@ -18,10 +18,10 @@ mod tracker_common;
 
 use std::path::Path;
 
+use axlebox::analysis::{analyze, AnalysisOptions};
 use axlebox::case::load_case;
 use axlebox::model::Variant;
 use axlebox::replication::simulate_channel;
-use axlebox::signal::{analyze, AnalysisOptions};
 use axlebox::speed::SpeedProfile;
 use axlebox::tracker::{track, Family, TrackerOptions};
 use indicatif::ProgressBar;

@@ -5,8 +5,8 @@
 
 mod tracker_common;
 
+use axlebox::analysis::{analyze, AnalysisOptions};
 use axlebox::bearing::Preset;
-use axlebox::signal::{analyze, AnalysisOptions};
 use axlebox::speed::{Polynomial, Sinusoid, SpeedProfile, Tabulated};
 use axlebox::tracker::{track, TrackerOptions};
 use tracker_common::{rel_rms_error, z_quantiles, Recipe, FS_HZ};

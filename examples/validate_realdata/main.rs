@@ -38,8 +38,8 @@ fn main() -> std::process::ExitCode {
             Ok(a) => (
                 fault_name(a.diagnosis.kind).to_string(),
                 format!("{:.2}", a.diagnosis.confidence),
-                format!("{:.0}–{:.0}", a.band_hz.0, a.band_hz.1),
-                format!("{:.1}", a.evidence.impulsiveness),
+                format!("{:.0}–{:.0}", a.signal.band_hz.0, a.signal.band_hz.1),
+                format!("{:.1}", a.signal.evidence.impulsiveness),
             ),
             Err(e) => (format!("error: {e}"), "–".into(), "–".into(), "–".into()),
         };
@@ -91,8 +91,8 @@ fn main() -> std::process::ExitCode {
                                     " With the speed estimated from the vibration instead \
                                      ({:.1}–{:.1} rpm) the verdict is {} and the 1× error \
                                      {}.",
-                                    e.speed_range_rpm.0,
-                                    e.speed_range_rpm.1,
+                                    e.signal.speed_range_rpm.0,
+                                    e.signal.speed_range_rpm.1,
                                     fault_name(e.diagnosis.kind),
                                     h.map_or("–".into(), |h| format!(
                                         "{:+.3} %",
@@ -144,14 +144,17 @@ fn main() -> std::process::ExitCode {
         // and the verdict and main-line error it leads to.
         let (est_rpm, est_err, est_verdict) = match realdata::run_estimated(&dir, case) {
             Ok(e) => {
-                let mid = 0.5 * (e.speed_range_rpm.0 + e.speed_range_rpm.1);
+                let mid = 0.5 * (e.signal.speed_range_rpm.0 + e.signal.speed_range_rpm.1);
                 let line = e
                     .faults
                     .iter()
                     .find(|f| Some(f.kind) == case.expected)
                     .map(|f| &f.harmonics[usize::from(case.expected == Some(Family::Roller))]);
                 (
-                    format!("{:.0}–{:.0}", e.speed_range_rpm.0, e.speed_range_rpm.1),
+                    format!(
+                        "{:.0}–{:.0}",
+                        e.signal.speed_range_rpm.0, e.signal.speed_range_rpm.1
+                    ),
                     format!("{:+.2} %", 100.0 * (mid / case.rpm - 1.0)),
                     format!(
                         "{} ({})",

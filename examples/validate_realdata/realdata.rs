@@ -9,10 +9,10 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+use axlebox::analysis::{analyze, Analysis, AnalysisOptions};
 use axlebox::bearing::CharacteristicOrders;
 use axlebox::bearing::Family;
 use axlebox::io::{read_recording, ReadOptions};
-use axlebox::signal::{analyze, Analysis, AnalysisOptions};
 use axlebox::speed::SpeedProfile;
 
 /// The README's "clearly visible" mark: env score ≥ 20.

@@ -3,11 +3,11 @@
 use std::path::Path;
 use std::process::ExitCode;
 
+use axlebox::analysis::{analyze, Analysis, AnalysisOptions};
+use axlebox::bearing::fault_name;
 use axlebox::bearing::{resolve_bearing, CharacteristicOrders};
 use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions, Recording};
-use axlebox::signal::{
-    analyze, plot, Analysis, AnalysisError, AnalysisOptions, BandSelection, OrderMethod,
-};
+use axlebox::signal::{plot, AnalysisError, BandSelection, OrderMethod};
 use axlebox::speed::{SpeedProfile, SpeedSpec, Tabulated};
 use axlebox::tracker::track;
 use serde_json::json;
@@ -128,12 +128,12 @@ fn summary(a: &Analysis, speed: &Speed) -> String {
     };
     let mut s = format!(
         "speed ({source}) {:.1}–{:.1} rpm, {:.1} revolutions analysed; band {:.0}–{:.0} Hz; {}\n",
-        a.speed_range_rpm.0,
-        a.speed_range_rpm.1,
-        a.revolutions,
-        a.band_hz.0,
-        a.band_hz.1,
-        match a.method {
+        a.signal.speed_range_rpm.0,
+        a.signal.speed_range_rpm.1,
+        a.signal.revolutions,
+        a.signal.band_hz.0,
+        a.signal.band_hz.1,
+        match a.signal.method {
             OrderMethod::ComputedOrderTracking => "computed order tracking",
             OrderMethod::AngleTime => "angle–time (Eqs. 20–21)",
         }
@@ -151,7 +151,7 @@ fn summary(a: &Analysis, speed: &Speed) -> String {
     }
     s.push_str(&format!(
         "diagnosis: {} (confidence {:.2}): {}",
-        axlebox::bearing::fault_name(a.diagnosis.kind),
+        fault_name(a.diagnosis.kind),
         a.diagnosis.confidence,
         a.diagnosis.reason
     ));
@@ -173,15 +173,13 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
     for w in &speed.warnings {
         eprintln!("axlebox analyze: warning: speed estimate: {w}");
     }
-    let mut opts = AnalysisOptions {
-        method: match args.method {
-            MethodArg::Cot => OrderMethod::ComputedOrderTracking,
-            MethodArg::AngleTime => OrderMethod::AngleTime,
-        },
-        ..AnalysisOptions::default()
+    let mut opts = AnalysisOptions::default();
+    opts.signal.method = match args.method {
+        MethodArg::Cot => OrderMethod::ComputedOrderTracking,
+        MethodArg::AngleTime => OrderMethod::AngleTime,
     };
     if let Some(band) = &args.band_hz {
-        opts.band = parse_band(band)?;
+        opts.signal.band = parse_band(band)?;
     }
     opts.diagnosis.min_band_rms = args.min_band_rms;
     let a = analyze(&rec.samples, rec.fs_hz, &speed.profile, &orders, &opts)?;
@@ -200,18 +198,18 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
                 "source": speed.source,
                 "confident_fraction": speed.confident_fraction,
                 "warnings": speed.warnings,
-                "min_rpm": a.speed_range_rpm.0,
-                "max_rpm": a.speed_range_rpm.1,
-                "revolutions": a.revolutions,
-                "min_kept_rpm": a.min_kept_speed_rpm,
-                "analysed_span_s": [a.analysed_span_s.0, a.analysed_span_s.1],
+                "min_rpm": a.signal.speed_range_rpm.0,
+                "max_rpm": a.signal.speed_range_rpm.1,
+                "revolutions": a.signal.revolutions,
+                "min_kept_rpm": a.signal.min_kept_speed_rpm,
+                "analysed_span_s": [a.signal.analysed_span_s.0, a.signal.analysed_span_s.1],
             },
-            "band_hz": [a.band_hz.0, a.band_hz.1],
-            "band_source": a.band_source,
-            "method": a.method,
-            "resolution_orders": a.spectrum.resolution_orders,
-            "max_order": a.max_order,
-            "evidence": a.evidence,
+            "band_hz": [a.signal.band_hz.0, a.signal.band_hz.1],
+            "band_source": a.signal.band_source,
+            "method": a.signal.method,
+            "resolution_orders": a.signal.spectrum.resolution_orders,
+            "max_order": a.signal.max_order,
+            "evidence": a.signal.evidence,
             "faults": a.faults,
             "diagnosis": a.diagnosis,
         });
@@ -224,7 +222,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
                 .file_stem()
                 .map_or("recording".into(), |s| s.to_string_lossy())
         ));
-        plot::order_spectrum_png(&png, &a, &orders)?;
+        plot::order_spectrum_png(&png, &a.signal, fault_name(a.diagnosis.kind), &orders)?;
         println!("wrote {}", png.display());
     }
     Ok(ExitCode::SUCCESS)

@@ -20,7 +20,7 @@ mod verdict;
 
 pub use harmonics::{find_harmonics, Explanation, HarmonicPeak};
 pub use line::{search_line, LineSearch};
-pub use verdict::{diagnose, Diagnosis, Evidence};
+pub use verdict::{diagnose, Diagnosis};
 
 use crate::bearing::Family;
 use crate::signal::AnalysisError;

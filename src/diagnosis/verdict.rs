@@ -2,18 +2,10 @@
 
 use super::{main_harmonics, DiagnosisOptions, Explanation, FaultFinding};
 use crate::bearing::Family;
+use crate::signal::BandEvidence;
 
 /// Shaft-order sidebands of a winning line that explain other lines.
 const SIDEBANDS: i32 = 3;
-
-/// Properties of the band signal that are not in the spectrum.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Evidence {
-    /// Kurtosis of the z-scored squared envelope, E[e²]/E[e]² − 2.
-    pub impulsiveness: f64,
-    /// RMS of the band-passed signal over the analysed span, input units.
-    pub band_rms: f64,
-}
 
 /// The verdict.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -62,7 +54,7 @@ pub(super) fn explaining_orders(finding: &FaultFinding) -> Vec<f64> {
 /// recounted (so `findings` is updated in place).
 pub fn diagnose(
     findings: &mut [FaultFinding],
-    band: Evidence,
+    band: BandEvidence,
     resolution_orders: f64,
     opts: &DiagnosisOptions,
 ) -> Diagnosis {
@@ -223,7 +215,7 @@ mod tests {
         .into_iter()
         .map(|(k, o)| find_harmonics(s, k, o, &opts))
         .collect();
-        let band = Evidence {
+        let band = BandEvidence {
             impulsiveness: 5.0,
             band_rms: 1.0,
         };
@@ -294,7 +286,7 @@ mod tests {
             ..DiagnosisOptions::default()
         };
         let mut f: Vec<FaultFinding> = vec![find_harmonics(&s, Family::Outer, 3.5848, &opts)];
-        let band = Evidence {
+        let band = BandEvidence {
             impulsiveness: 5.0,
             band_rms: 1.0,
         };

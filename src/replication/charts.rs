@@ -1,12 +1,13 @@
 //! The charts of one run, drawn while its samples are still in memory.
 
 use super::outcome::SpeedComparison;
+use crate::analysis::Analysis;
 use crate::bearing::CharacteristicOrders;
 use crate::report::{
     lines, order_spectrum, waveform, Channel, Frame, LegendPosition, LinesChart, OrderFamily, Peak,
     ReportError, Series, SpectrumChart, Stroke, WaveformChart,
 };
-use crate::signal::{Analysis, OrderMethod};
+use crate::signal::OrderMethod;
 use crate::speed::SpeedProfile;
 
 /// A rendered chart and its caption.
@@ -157,18 +158,18 @@ impl RunCharts<'_> {
                         "Order spectrum ({}{}, {}, band {:.0}-{:.0} Hz)",
                         self.label,
                         source.map_or(String::new(), |s| format!(", {s}")),
-                        method_name(a.method),
-                        a.band_hz.0,
-                        a.band_hz.1
+                        method_name(a.signal.method),
+                        a.signal.band_hz.0,
+                        a.signal.band_hz.1
                     ),
                     "order (multiples of shaft speed)",
                     "amplitude of the normalised squared envelope",
                 ),
-                order_range: Some((0.0, a.max_order)),
+                order_range: Some((0.0, a.signal.max_order)),
                 families,
             },
-            &a.spectrum.order,
-            &a.spectrum.amplitude,
+            &a.signal.spectrum.order,
+            &a.signal.spectrum.amplitude,
             &peaks,
         )?;
         // The verdict is not in the caption: the chart is drawn before a

@@ -183,7 +183,13 @@ pub fn apply_level_gates(cases: &[Case], grouped: &mut [Vec<RunOutcome>]) {
                     Some(limit) => Some(LevelGate::Fixed {
                         limit_band_rms_m_s2: limit,
                     }),
-                    None => control_gate(case, control_runs, run, sourced.analysis.band_hz, fs_hz),
+                    None => control_gate(
+                        case,
+                        control_runs,
+                        run,
+                        sourced.analysis.signal.band_hz,
+                        fs_hz,
+                    ),
                 };
                 gates.push((ci, ri, si, gate));
             }
@@ -201,8 +207,8 @@ pub fn apply_level_gates(cases: &[Case], grouped: &mut [Vec<RunOutcome>]) {
             let a = &mut sourced.analysis;
             a.diagnosis = diagnose(
                 &mut a.faults,
-                a.evidence,
-                a.spectrum.resolution_orders,
+                a.signal.evidence,
+                a.signal.spectrum.resolution_orders,
                 &opts,
             );
         }

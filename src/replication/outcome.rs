@@ -1,9 +1,9 @@
 //! What a replication produced: per run, per check, per case.
 
 use super::level::LevelSpectrum;
+use crate::analysis::Analysis;
 use crate::case::{CheckKind, SpeedSource};
 use crate::model::Variant;
-use crate::signal::Analysis;
 
 /// The speed used by an analysis that estimated it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -162,7 +162,7 @@ impl RunOutcome {
         let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
         let level_spectrum = match (role, analyses.first()) {
             (RunRole::Control, Some(a)) => {
-                let (t0_s, t1_s) = a.analysis.analysed_span_s;
+                let (t0_s, t1_s) = a.analysis.signal.analysed_span_s;
                 let at = |t: f64| ((t * fs_hz).round().max(0.0) as usize).min(x.len());
                 LevelSpectrum::of_span(x, at(t0_s)..at(t1_s).max(at(t0_s)), fs_hz)
             }

@@ -223,10 +223,10 @@ pub fn write_pages(
                 page.paragraph(&format!(
                     "{}: band {:.0}-{:.0} Hz ({}); {:.1} revolutions analysed; verdict `{}`: {}{}",
                     sa.speed_source.label(),
-                    a.band_hz.0,
-                    a.band_hz.1,
-                    method_name(a.method),
-                    a.revolutions,
+                    a.signal.band_hz.0,
+                    a.signal.band_hz.1,
+                    method_name(a.signal.method),
+                    a.signal.revolutions,
                     fault_name(a.diagnosis.kind),
                     a.diagnosis.reason,
                     sa.level_gate.as_ref().map_or(String::new(), |g| format!(

@@ -10,9 +10,10 @@ use super::outcome::{run_label, RunOutcome, RunRole, SourcedAnalysis, SpeedCompa
 use super::schedule::{jobs, Queue, Task};
 use super::speed::estimate_speed;
 use super::ReplicationError;
+use crate::analysis::{analyze, Analysis, AnalysisOptions};
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
 use crate::model::SampledBearings;
-use crate::signal::{analyze, AnalysisOptions, BandSelection};
+use crate::signal::BandSelection;
 use crate::simulation::{channel_index, NoisePlan, PowerTally, Simulation, SimulationSpec};
 use crate::speed::{BelowZero, SpeedProfile, SpeedSpec};
 
@@ -159,13 +160,11 @@ pub fn simulate_channel(
 /// level gate is the fixed limit, if the case gives one; a healthy
 /// control's is applied after every run, `level.rs`).
 pub fn analysis_options(case: &Case) -> AnalysisOptions {
-    let mut opts = AnalysisOptions {
-        method: case.analysis.method,
-        ..AnalysisOptions::default()
-    };
+    let mut opts = AnalysisOptions::default();
+    opts.signal.method = case.analysis.method;
     opts.diagnosis.min_band_rms = case.analysis.healthy_band_rms_m_s2;
     if let Some([lo_hz, hi_hz]) = case.analysis.band_hz {
-        opts.band = BandSelection::Fixed { lo_hz, hi_hz };
+        opts.signal.band = BandSelection::Fixed { lo_hz, hi_hz };
     }
     opts
 }
@@ -326,7 +325,7 @@ fn refit(
     estimated: Option<&SpeedComparison>,
     sim: &Simulation,
     bar: &ProgressBar,
-) -> Result<Option<crate::signal::Analysis>, ReplicationError> {
+) -> Result<Option<Analysis>, ReplicationError> {
     let case = task.case;
     match (case.analysis.refit, estimated) {
         (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {

@@ -1,6 +1,7 @@
 //! Why an analysis could not run.
 
-/// Errors of [`super::analyze`]: each names the input and the rule broken.
+/// Errors of an analysis ([`super::order_analysis`], and the verdict's
+/// options): each names the input and the rule broken.
 #[derive(Debug, thiserror::Error)]
 pub enum AnalysisError {
     /// The samples themselves.

@@ -1,16 +1,16 @@
 //! Order-ratio analysis of a vibration record under variable speed, from
-//! samples and a shaft speed profile to an order spectrum and fault
-//! harmonics.
+//! samples and a shaft speed profile to an envelope order spectrum and the
+//! band's evidence (impulsiveness, level). What the spectrum says about a
+//! fault is [`crate::diagnosis`]'s; [`crate::analysis`] runs both.
 //!
-//! Pipeline ([`analyze`]): shaft angle from the exact integral of the speed
+//! Pipeline ([`order_analysis`]): shaft angle from the exact integral of the speed
 //! ([`angle`]); the slow start/stop stretches left out; the resonance band
 //! found by the fast kurtogram ([`kurtogram`]) or given; a linear-phase FIR
 //! band-pass ([`fir`]); the squared envelope of its analytic signal
 //! ([`analytic`]); then either computed order tracking (anti-aliasing
 //! low-pass, resampling on a uniform angle grid, local normalisation by
 //! Eqs. 17–19 ([`normalise`]), FFT) or the angle–time approach of
-//! Eqs. 20–21 ([`angle_time`]); then the fault harmonics and the verdict
-//! ([`crate::diagnosis`]).
+//! Eqs. 20–21 ([`angle_time`]).
 
 pub mod analytic;
 pub mod angle;
@@ -30,8 +30,8 @@ pub mod plot;
 pub use angle_time::OrderFrequencyMap;
 pub use error::AnalysisError;
 pub use options::{
-    AnalysisOptions, BandSelection, MapOutput, DEFAULT_MAX_ORDER_FACTOR,
+    BandSelection, MapOutput, SpectrumOptions, DEFAULT_MAX_ORDER_FACTOR,
     DEFAULT_MIN_SPEED_FRACTION, DEFAULT_NORMALISATION_REVS,
 };
 pub use order_spectrum::{OrderMethod, OrderSpectrum, Peak};
-pub use pipeline::{analyze, Analysis, BandSource};
+pub use pipeline::{order_analysis, BandEvidence, BandSource, OrderAnalysis};

@@ -1,6 +1,4 @@
-//! What an analysis is asked to do.
-
-use crate::diagnosis::DiagnosisOptions;
+//! What an order analysis is asked to do.
 
 use super::order_spectrum::OrderMethod;
 use super::AnalysisError;
@@ -42,9 +40,9 @@ pub enum MapOutput {
     Keep,
 }
 
-/// Options of [`super::analyze`].
+/// Options of [`super::order_analysis`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct AnalysisOptions {
+pub struct SpectrumOptions {
     /// How to choose the demodulation band.
     pub band: BandSelection,
     /// Order-spectrum method.
@@ -58,11 +56,9 @@ pub struct AnalysisOptions {
     pub normalisation_revs: f64,
     /// Keep the order–frequency map (angle–time method only).
     pub map: MapOutput,
-    /// Peak search and verdict.
-    pub diagnosis: DiagnosisOptions,
 }
 
-impl Default for AnalysisOptions {
+impl Default for SpectrumOptions {
     fn default() -> Self {
         Self {
             band: BandSelection::Auto,
@@ -71,12 +67,11 @@ impl Default for AnalysisOptions {
             max_order: None,
             normalisation_revs: DEFAULT_NORMALISATION_REVS,
             map: MapOutput::Discard,
-            diagnosis: DiagnosisOptions::default(),
         }
     }
 }
 
-impl AnalysisOptions {
+impl SpectrumOptions {
     /// Checks every field's rule.
     pub fn validate(&self) -> Result<(), AnalysisError> {
         let bad = |field, rule: &str| {
@@ -96,6 +91,6 @@ impl AnalysisOptions {
         if !(self.normalisation_revs.is_finite() && self.normalisation_revs > 0.0) {
             return bad("normalisation_revs", "must be a positive number");
         }
-        self.diagnosis.validate()
+        Ok(())
     }
 }

@@ -1,8 +1,7 @@
-//! [`analyze`]: the whole order-ratio analysis of one record.
+//! [`order_analysis`]: the order-ratio analysis of one record, from its
+//! samples to the envelope order spectrum and the band's evidence.
 
 use crate::bearing::CharacteristicOrders;
-use crate::bearing::Family;
-use crate::diagnosis::{diagnose, find_harmonics, Diagnosis, Evidence, FaultFinding};
 use crate::speed::SpeedProfile;
 
 use super::angle::{resample_to_angle, AngleTrack};
@@ -13,7 +12,7 @@ use super::fir::{convolve_same_in_place, raised_cosine_lowpass, BandPass};
 use super::kurtogram::{fast_kurtogram, KurtogramLimits};
 use super::normalise::local_normalise;
 use super::{
-    AnalysisError, AnalysisOptions, BandSelection, MapOutput, OrderMethod, OrderSpectrum,
+    AnalysisError, BandSelection, MapOutput, OrderMethod, OrderSpectrum, SpectrumOptions,
     DEFAULT_MAX_ORDER_FACTOR,
 };
 
@@ -54,9 +53,19 @@ pub enum BandSource {
     Kurtogram { level: usize, kurtosis: f64 },
 }
 
-/// Everything an analysis found.
+/// Properties of the band signal that are not in the spectrum: what a
+/// verdict weighs beside the lines.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct BandEvidence {
+    /// Kurtosis of the z-scored squared envelope, E[e²]/E[e]² − 2.
+    pub impulsiveness: f64,
+    /// RMS of the band-passed signal over the analysed span, input units.
+    pub band_rms: f64,
+}
+
+/// Everything the order analysis of a record found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Analysis {
+pub struct OrderAnalysis {
     /// Demodulation band, Hz.
     pub band_hz: (f64, f64),
     /// How it was chosen.
@@ -65,10 +74,6 @@ pub struct Analysis {
     pub method: OrderMethod,
     /// Envelope order spectrum.
     pub spectrum: OrderSpectrum,
-    /// One entry per fault family (outer, inner, roller).
-    pub faults: Vec<FaultFinding>,
-    /// Verdict.
-    pub diagnosis: Diagnosis,
     /// Order–frequency map (angle–time method, when asked for).
     #[serde(skip)]
     pub order_frequency_map: Option<OrderFrequencyMap>,
@@ -83,7 +88,7 @@ pub struct Analysis {
     /// Highest order analysed.
     pub max_order: f64,
     /// Impulsiveness and level of the band.
-    pub evidence: Evidence,
+    pub evidence: BandEvidence,
 }
 
 fn check_input(
@@ -199,13 +204,13 @@ fn impulsiveness(se: &[f64], track: &AngleTrack, window: usize) -> f64 {
 /// # Errors
 /// Too short a record, non-finite samples, a shaft that barely turns, or a
 /// band/option that breaks its rule.
-pub fn analyze(
+pub fn order_analysis(
     samples: &[f64],
     fs_hz: f64,
     speed: &SpeedProfile,
     orders: &CharacteristicOrders,
-    opts: &AnalysisOptions,
-) -> Result<Analysis, AnalysisError> {
+    opts: &SpectrumOptions,
+) -> Result<OrderAnalysis, AnalysisError> {
     opts.validate()?;
     check_input(samples, fs_hz, orders)?;
     let n = samples.len();
@@ -273,7 +278,7 @@ pub fn analyze(
         band_rms,
     } = band_envelope(&bandpass, fs_hz, samples, &track.kept, &mut planner);
     let kurt_window = (opts.normalisation_revs * fs_hz / f_min).round() as usize;
-    let evidence = Evidence {
+    let evidence = BandEvidence {
         impulsiveness: impulsiveness(&se, &track, kurt_window),
         band_rms,
     };
@@ -322,24 +327,11 @@ pub fn analyze(
         }
     };
 
-    let mut faults: Vec<FaultFinding> = Family::ALL
-        .into_iter()
-        .map(|f| find_harmonics(&spectrum, f, f.order(orders), &opts.diagnosis))
-        .collect();
-    let diagnosis = diagnose(
-        &mut faults,
-        evidence,
-        spectrum.resolution_orders,
-        &opts.diagnosis,
-    );
-
-    Ok(Analysis {
+    Ok(OrderAnalysis {
         band_hz,
         band_source,
         method: opts.method,
         spectrum,
-        faults,
-        diagnosis,
         order_frequency_map,
         revolutions,
         analysed_span_s: (i0 as f64 / fs_hz, i1 as f64 / fs_hz),

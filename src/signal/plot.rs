@@ -10,7 +10,7 @@ use plotters::style::{register_font, FontStyle};
 
 use crate::bearing::CharacteristicOrders;
 
-use super::{Analysis, OrderMethod};
+use super::{OrderAnalysis, OrderMethod};
 
 /// Figure size, pixels.
 const WIDTH_PX: u32 = 1200;
@@ -40,10 +40,12 @@ fn register_fonts() {
 }
 
 /// Draws `analysis.spectrum` with k × (BPFO, BPFI, BSF), k = 1..3, marked,
-/// into `path` (written to a temporary file, then renamed).
+/// and `verdict` (the verdict's name) in the title, into `path` (written to
+/// a temporary file, then renamed).
 pub fn order_spectrum_png(
     path: &Path,
-    analysis: &Analysis,
+    analysis: &OrderAnalysis,
+    verdict: &str,
     orders: &CharacteristicOrders,
 ) -> Result<(), PlotError> {
     register_fonts();
@@ -60,7 +62,7 @@ pub fn order_spectrum_png(
         .file_name()
         .map_or("figure.png".into(), |n| n.to_string_lossy().into_owned());
     let temp = dir.join(format!(".{name}.tmp-{}.png", std::process::id()));
-    let result = draw(&temp, analysis, orders).map_err(err);
+    let result = draw(&temp, analysis, verdict, orders).map_err(err);
     if result.is_ok() {
         std::fs::rename(&temp, path).map_err(|e| err(e.to_string()))?;
     } else {
@@ -69,7 +71,12 @@ pub fn order_spectrum_png(
     result
 }
 
-fn draw(file: &Path, a: &Analysis, orders: &CharacteristicOrders) -> Result<(), String> {
+fn draw(
+    file: &Path,
+    a: &OrderAnalysis,
+    verdict: &str,
+    orders: &CharacteristicOrders,
+) -> Result<(), String> {
     let s = &a.spectrum;
     let max_order = a.max_order;
     let y_max = s
@@ -89,9 +96,7 @@ fn draw(file: &Path, a: &Analysis, orders: &CharacteristicOrders) -> Result<(), 
     };
     let title = format!(
         "Envelope order spectrum ({method}), band {:.0}–{:.0} Hz — verdict: {}",
-        a.band_hz.0,
-        a.band_hz.1,
-        crate::bearing::fault_name(a.diagnosis.kind)
+        a.band_hz.0, a.band_hz.1, verdict
     );
     let mut chart = ChartBuilder::on(&root)
         .caption(title, (FONT, 20))

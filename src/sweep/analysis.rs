@@ -1,8 +1,9 @@
 //! The optional `[analysis]` table of a sweep: what runs on each record
 //! once it is written (`outcome` runs it and holds what it found).
 
+use crate::analysis::AnalysisOptions;
 use crate::case::AnalysedChannel;
-use crate::signal::{AnalysisOptions, BandSelection, OrderMethod};
+use crate::signal::{BandSelection, OrderMethod};
 use crate::tracker::{Family, TrackerOptions};
 
 use super::axes::AxisError;
@@ -134,13 +135,11 @@ impl SweepAnalysis {
     }
 
     pub(super) fn order_options(&self) -> AnalysisOptions {
-        let mut opts = AnalysisOptions {
-            method: self.method,
-            ..AnalysisOptions::default()
-        };
+        let mut opts = AnalysisOptions::default();
+        opts.signal.method = self.method;
         opts.diagnosis.min_band_rms = self.healthy_band_rms_m_s2;
         if let Some([lo_hz, hi_hz]) = self.band_hz {
-            opts.band = BandSelection::Fixed { lo_hz, hi_hz };
+            opts.signal.band = BandSelection::Fixed { lo_hz, hi_hz };
         }
         opts
     }

@@ -8,10 +8,10 @@
 
 use std::path::Path;
 
+use crate::analysis::analyze;
 use crate::bearing::Family;
 use crate::io::{read_recording, ChannelSelector, ReadOptions};
 use crate::replication::scored_rel_rms;
-use crate::signal::analyze;
 use crate::simulation::{channel_index, Simulation};
 use crate::speed::SpeedProfile;
 use crate::tracker::{track, SpeedTrack};
@@ -226,8 +226,8 @@ impl Input<'_> {
                 correct: a.diagnosis.kind == self.label,
                 confidence: finite(a.diagnosis.confidence),
                 reason: a.diagnosis.reason.clone(),
-                band_hz: Some([a.band_hz.0, a.band_hz.1]),
-                band_rms_m_s2: finite(a.evidence.band_rms),
+                band_hz: Some([a.signal.band_hz.0, a.signal.band_hz.1]),
+                band_rms_m_s2: finite(a.signal.evidence.band_rms),
                 families: a
                     .faults
                     .iter()

@@ -2,11 +2,11 @@
 //! `above-other` and `grows-with-size`.
 
 use super::{outcome, Context, Results};
+use crate::analysis::Analysis;
 use crate::bearing::Family;
 use crate::case::{Check, Metric};
 use crate::replication::outcome::{CheckOutcome, RunOutcome};
 use crate::replication::rank::spearman;
-use crate::signal::Analysis;
 
 /// The k-th harmonic of `family` in an analysis: (amplitude, snr_db).
 fn harmonic(a: &Analysis, family: Family, k: u32) -> Option<(f64, f64)> {

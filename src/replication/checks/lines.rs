@@ -11,12 +11,12 @@
 //! lines: or no main line present either).
 
 use super::{no_analysis, outcome, Context};
+use crate::analysis::Analysis;
 use crate::bearing::Family;
 use crate::case::LineCheck;
 use crate::diagnosis::{search_line, Explanation, LineSearch};
 use crate::reference::PaperValues;
 use crate::replication::outcome::CheckOutcome;
-use crate::signal::Analysis;
 
 /// What one harmonic's search came to against a bound.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,7 +92,7 @@ fn judge(
     let finding = a.faults.iter().find(|f| f.kind == kind)?;
     let search_k = |k: usize| {
         search_line(
-            &a.spectrum,
+            &a.signal.spectrum,
             &a.faults,
             kind,
             k,
@@ -252,7 +252,7 @@ pub(super) fn rows(
             (None, Expect::Present) => Some("absent".into()),
             (None, Expect::Absent) => None,
             (Some(j), _) => {
-                fill(&mut o, &j, a.spectrum.resolution_orders);
+                fill(&mut o, &j, a.signal.spectrum.resolution_orders);
                 match expect {
                     Expect::Present => order_outcome(&j),
                     Expect::Absent => absent_outcome(&j),

@@ -20,7 +20,7 @@ pub(super) fn rows(
                 return no_analysis(name, kind, source);
             };
             let d = &sa.analysis.diagnosis;
-            let band_rms = sa.analysis.evidence.band_rms;
+            let band_rms = sa.analysis.signal.evidence.band_rms;
             let mut o = outcome(name, kind);
             o.found = band_rms;
             let gate = match &sa.level_gate {
