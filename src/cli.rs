@@ -172,6 +172,7 @@ pub struct AnalyzeArgs {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
     /// Computed order tracking (angular resampling + FFT).
+    #[value(name = "computed-order-tracking", alias = "cot")]
     Cot,
     /// Angle–time approach, Eqs. 20–21.
     AngleTime,

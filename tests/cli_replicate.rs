@@ -6,7 +6,9 @@ mod replicate_common;
 use std::path::Path;
 
 use assert_cmd::Command;
-use replicate_common::{json, one_line_error, replicate};
+use replicate_common::{
+    json, one_line_error, replicate, rust_identifiers, shortened_shipped_cases,
+};
 
 fn axlebox() -> Command {
     Command::cargo_bin("axlebox").unwrap()
@@ -464,4 +466,57 @@ speed = "estimated"
         err.contains("checks[1].speed") && err.contains("estimated speed"),
         "{err}"
     );
+}
+
+/// Every file a report tree holds that users read as text.
+fn text_files(dir: &Path, found: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            text_files(&path, found);
+        } else if path.extension().is_some_and(|e| e == "json" || e == "html") {
+            found.push(path);
+        }
+    }
+}
+
+#[test]
+fn replicate_all_labels_are_words_not_rust_names() {
+    let cases = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
+    shortened_shipped_cases(cases.path());
+    // The shortened records fail some gated checks (exit 1); a refused
+    // run (exit 2) would write no report to read.
+    replicate("all", cases.path(), Some(out.path())).code(predicates::ord::lt(2));
+    let mut files = Vec::new();
+    text_files(out.path(), &mut files);
+    assert!(
+        files.iter().any(|f| f.ends_with("summary.json"))
+            && files.iter().filter(|f| f.ends_with("index.html")).count() >= 9,
+        "{files:?}"
+    );
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap();
+        let names = rust_identifiers(&text);
+        assert!(names.is_empty(), "{}: {names:?}", file.display());
+    }
+}
+
+#[test]
+fn the_label_scan_finds_rust_names_and_passes_words() {
+    // Names as `{:?}` writes them, in a JSON label, a report heading and
+    // a caption.
+    for planted in [
+        r#"{"name": "PeakAccel grows with fault size (paper)"}"#,
+        "<h2>Order spectrum (ComputedOrderTracking)</h2>",
+        "strongest family RollerSpin",
+        "<td>snrDb</td>",
+    ] {
+        assert_eq!(rust_identifiers(planted).len(), 1, "{planted}");
+    }
+    // Words, units, a style sheet and an embedded image are not names.
+    let page = "<style>body{font-family:'DejaVu Sans'}</style>\
+                <p>SNR 12.5 dB in the 2.1 kHz band, ACSF 0.3</p>\
+                <img alt=\"order spectrum\" src=\"data:image/png;base64,iVBORw0KGgoAAAANSUhEUg\">";
+    assert_eq!(rust_identifiers(page), Vec::<String>::new());
 }

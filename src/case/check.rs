@@ -31,13 +31,13 @@ pub enum Metric {
 }
 
 impl Metric {
-    /// The metric's name in reports.
-    pub fn label(self) -> &'static str {
+    /// The name used in case files, JSON and reports.
+    pub const fn name(self) -> &'static str {
         match self {
-            Metric::Acsf => "ACSF",
-            Metric::SnrDb => "SNR",
-            Metric::PeakAccel => "peak acceleration",
-            Metric::RmsAccel => "RMS acceleration",
+            Metric::Acsf => "acsf",
+            Metric::SnrDb => "snr-db",
+            Metric::PeakAccel => "peak-accel",
+            Metric::RmsAccel => "rms-accel",
         }
     }
 }
@@ -193,6 +193,23 @@ impl Check {
             Check::BeatsControl { control, .. } => Some(control),
             Check::AboveOther { other, .. } => Some(other),
             _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod names {
+    use super::Metric;
+
+    #[test]
+    fn names_are_the_serde_names() {
+        for v in [
+            Metric::Acsf,
+            Metric::SnrDb,
+            Metric::PeakAccel,
+            Metric::RmsAccel,
+        ] {
+            assert_eq!(serde_json::to_value(v).unwrap(), v.name());
         }
     }
 }

@@ -21,6 +21,19 @@ pub enum AnalysedChannel {
     LeftOuterY,
 }
 
+impl AnalysedChannel {
+    /// The simulated record's column this channel is (its name in WAV
+    /// sidecars, CSV headers and reports, with its unit).
+    pub const fn column(self) -> &'static str {
+        match self {
+            AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
+            AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
+            AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
+            AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
+        }
+    }
+}
+
 /// What to do after the first analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]

@@ -110,8 +110,8 @@ pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
                 return Err(invalid(
                     key("speed"),
                     format!(
-                        "reads the {}, which `[analysis] speed` does not list",
-                        source.label()
+                        "reads the {} speed, which `[analysis] speed` does not list",
+                        source.name()
                     ),
                 ));
             }

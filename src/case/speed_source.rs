@@ -17,11 +17,12 @@ pub enum SpeedSource {
 }
 
 impl SpeedSource {
-    /// The source in a check's name ("true speed", "estimated speed").
-    pub fn label(self) -> &'static str {
+    /// The name used in case files, JSON and reports; a check's name says
+    /// "true speed" or "estimated speed".
+    pub const fn name(self) -> &'static str {
         match self {
-            SpeedSource::True => "true speed",
-            SpeedSource::Estimated => "estimated speed",
+            SpeedSource::True => "true",
+            SpeedSource::Estimated => "estimated",
         }
     }
 }
@@ -88,7 +89,7 @@ impl<'de> serde::Deserialize<'de> for SpeedSources {
                 let mut sources = Vec::new();
                 while let Some(s) = seq.next_element::<SpeedSource>()? {
                     if sources.contains(&s) {
-                        return Err(de::Error::custom(format!("lists `{}` twice", s.label())));
+                        return Err(de::Error::custom(format!("lists `{}` twice", s.name())));
                     }
                     sources.push(s);
                 }
@@ -115,6 +116,13 @@ mod tests {
         toml::from_str::<Holder>(text)
             .map(|h| h.speed)
             .map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn names_are_the_serde_names() {
+        for s in [SpeedSource::True, SpeedSource::Estimated] {
+            assert_eq!(serde_json::to_value(s).unwrap(), s.name());
+        }
     }
 
     #[test]

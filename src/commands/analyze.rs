@@ -133,10 +133,7 @@ fn summary(a: &Analysis, speed: &Speed) -> String {
         a.signal.revolutions,
         a.signal.band_hz.0,
         a.signal.band_hz.1,
-        match a.signal.method {
-            OrderMethod::ComputedOrderTracking => "computed order tracking",
-            OrderMethod::AngleTime => "angle–time (Eqs. 20–21)",
-        }
+        a.signal.method.name()
     );
     for f in &a.faults {
         let h = &f.harmonics[0];

@@ -77,6 +77,18 @@ pub enum Explanation {
     Roller,
 }
 
+impl Explanation {
+    /// The name used in JSON and reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Explanation::Shaft => "shaft",
+            Explanation::Outer => Family::Outer.name(),
+            Explanation::Inner => Family::Inner.name(),
+            Explanation::Roller => Family::Roller.name(),
+        }
+    }
+}
+
 impl From<Family> for Explanation {
     /// The explanation "a line of family `family`".
     fn from(family: Family) -> Self {
@@ -260,4 +272,21 @@ pub(super) fn measure(
         explained_by: on_shaft_line.then_some(Explanation::Shaft),
     };
     (peak, window)
+}
+
+#[cfg(test)]
+mod names {
+    use super::Explanation;
+
+    #[test]
+    fn names_are_the_serde_names() {
+        for v in [
+            Explanation::Shaft,
+            Explanation::Outer,
+            Explanation::Inner,
+            Explanation::Roller,
+        ] {
+            assert_eq!(serde_json::to_value(v).unwrap(), v.name());
+        }
+    }
 }

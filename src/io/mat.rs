@@ -63,7 +63,12 @@ fn load(path: &Path) -> Result<MatFile, RecordingError> {
                 "MATLAB v7.3 (HDF5) files are not supported; save with -v7".into(),
             ))
         }
-        v => return Err(mat_error(format!("unknown MAT-file version {v:02x?}"))),
+        v => {
+            return Err(mat_error(format!(
+                "unknown MAT-file version bytes {:#04x} {:#04x}",
+                v[0], v[1]
+            )))
+        }
     }
     // The text field is free-form descriptive text (MAT-File Format, p. 1-6)
     // and writers differ ("MAT-file, Platform" from MATLAB, "MAT-file

@@ -3,11 +3,11 @@
 use super::outcome::SpeedComparison;
 use crate::analysis::Analysis;
 use crate::bearing::CharacteristicOrders;
+use crate::case::SpeedSource;
 use crate::report::{
     lines, order_spectrum, waveform, Channel, Frame, LegendPosition, LinesChart, OrderFamily, Peak,
     ReportError, Series, SpectrumChart, Stroke, WaveformChart,
 };
-use crate::signal::OrderMethod;
 use crate::speed::SpeedProfile;
 
 /// A rendered chart and its caption.
@@ -36,9 +36,9 @@ pub struct RunCharts<'a> {
     pub truth: &'a SpeedProfile,
     /// Estimated speed, when an analysis estimated it.
     pub speed: Option<&'a SpeedComparison>,
-    /// The analyses, each with its speed source's name when the run has
-    /// more than one.
-    pub spectra: Vec<(Option<&'a str>, &'a Analysis)>,
+    /// The analyses, each with its speed source when the run has more
+    /// than one.
+    pub spectra: Vec<(Option<SpeedSource>, &'a Analysis)>,
     /// Theory orders.
     pub orders: &'a CharacteristicOrders,
 }
@@ -122,7 +122,7 @@ impl RunCharts<'_> {
     }
 
     /// The order spectrum of one analysis, its significant lines marked.
-    fn spectrum(&self, source: Option<&str>, a: &Analysis) -> Result<Chart, ReportError> {
+    fn spectrum(&self, source: Option<SpeedSource>, a: &Analysis) -> Result<Chart, ReportError> {
         let peaks: Vec<Peak> = a
             .faults
             .iter()
@@ -157,8 +157,8 @@ impl RunCharts<'_> {
                     &format!(
                         "Order spectrum ({}{}, {}, band {:.0}-{:.0} Hz)",
                         self.label,
-                        source.map_or(String::new(), |s| format!(", {s}")),
-                        method_name(a.signal.method),
+                        source.map_or(String::new(), |s| format!(", {} speed", s.name())),
+                        a.signal.method.name(),
                         a.signal.band_hz.0,
                         a.signal.band_hz.1
                     ),
@@ -177,17 +177,9 @@ impl RunCharts<'_> {
         Ok(Chart {
             caption: format!(
                 "Envelope order spectrum{}, significant lines marked",
-                source.map_or(String::new(), |s| format!(" ({s})")),
+                source.map_or(String::new(), |s| format!(" ({} speed)", s.name())),
             ),
             png: spectrum,
         })
-    }
-}
-
-/// The spectrum method in words.
-pub fn method_name(m: OrderMethod) -> &'static str {
-    match m {
-        OrderMethod::ComputedOrderTracking => "computed order tracking",
-        OrderMethod::AngleTime => "angle-time",
     }
 }

@@ -2,7 +2,6 @@
 
 use std::path::Path;
 
-use super::charts::method_name;
 use super::outcome::{run_label, CaseOutcome, CheckOutcome};
 use super::ReplicationError;
 use crate::bearing::{fault_name, Family};
@@ -221,11 +220,11 @@ pub fn write_pages(
             for sa in &run.analyses {
                 let a = &sa.analysis;
                 page.paragraph(&format!(
-                    "{}: band {:.0}-{:.0} Hz ({}); {:.1} revolutions analysed; verdict `{}`: {}{}",
-                    sa.speed_source.label(),
+                    "{} speed: band {:.0}-{:.0} Hz ({}); {:.1} revolutions analysed; verdict `{}`: {}{}",
+                    sa.speed_source.name(),
                     a.signal.band_hz.0,
                     a.signal.band_hz.1,
-                    method_name(a.signal.method),
+                    a.signal.method.name(),
                     a.signal.revolutions,
                     fault_name(a.diagnosis.kind),
                     a.diagnosis.reason,

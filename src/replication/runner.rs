@@ -114,15 +114,6 @@ pub fn run_all(
     Ok(grouped)
 }
 
-fn channel_name(c: AnalysedChannel) -> &'static str {
-    match c {
-        AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
-        AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
-        AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
-        AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
-    }
-}
-
 /// Simulates `spec` and returns the analysed channel (noise added when the
 /// spec asks for it) and the simulation: the record a replication run
 /// analyses.
@@ -140,7 +131,7 @@ pub fn simulate_channel(
         AnalysedChannel::LeftOuterY => SampledBearings::Both,
     };
     let sim = Simulation::new(spec)?.with_sampled_bearings(sampled);
-    let ch = channel_index(channel_name(channel)).expect("known channel");
+    let ch = channel_index(channel.column()).expect("known channel");
     let mut x = Vec::with_capacity(sim.n_samples());
     let mut tally = PowerTally::default();
     sim.run(bar, |_, frame| {
@@ -304,12 +295,12 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
         label: &label,
         samples: x,
         fs_hz: fs,
-        channel: channel_name(case.analysis.channel),
+        channel: case.analysis.channel.column(),
         truth: sim.speed(),
         speed: analyses.iter().find_map(|a| a.speed.as_ref()),
         spectra: analyses
             .iter()
-            .map(|a| (several.then(|| a.speed_source.label()), &a.analysis))
+            .map(|a| (several.then_some(a.speed_source), &a.analysis))
             .collect(),
         orders: &orders,
     }

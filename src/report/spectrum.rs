@@ -120,7 +120,7 @@ fn validate(
         return Err(ReportError::invalid(
             CHART,
             "order_range",
-            format!("needs finite low < high, got {:?}", range),
+            format!("needs finite low < high, got {} to {}", range.0, range.1),
         ));
     }
     Ok(range)

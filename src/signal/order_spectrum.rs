@@ -22,6 +22,16 @@ pub enum OrderMethod {
     AngleTime,
 }
 
+impl OrderMethod {
+    /// The name used in files, JSON and reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            OrderMethod::ComputedOrderTracking => "computed-order-tracking",
+            OrderMethod::AngleTime => "angle-time",
+        }
+    }
+}
+
 /// Amplitude spectrum over orders.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct OrderSpectrum {
@@ -128,6 +138,13 @@ mod tests {
     /// frequency image; the image at distance ~2Ω leaks ≲ 1e-4 bins here.
     const LOCATION_TOL_BINS: f64 = 2e-3;
     const AMPLITUDE_TOL: f64 = 2e-3;
+
+    #[test]
+    fn method_names_are_the_serde_names() {
+        for m in [OrderMethod::ComputedOrderTracking, OrderMethod::AngleTime] {
+            assert_eq!(serde_json::to_value(m).unwrap(), m.name());
+        }
+    }
 
     #[test]
     fn sub_bin_location_and_amplitude_are_unbiased() {

@@ -10,7 +10,7 @@ use plotters::style::{register_font, FontStyle};
 
 use crate::bearing::CharacteristicOrders;
 
-use super::{OrderAnalysis, OrderMethod};
+use super::OrderAnalysis;
 
 /// Figure size, pixels.
 const WIDTH_PX: u32 = 1200;
@@ -90,10 +90,7 @@ fn draw(
         * 1.15;
     let root = BitMapBackend::new(file, (WIDTH_PX, HEIGHT_PX)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let method = match s.method {
-        OrderMethod::ComputedOrderTracking => "computed order tracking",
-        OrderMethod::AngleTime => "angle–time (Eqs. 20–21)",
-    };
+    let method = s.method.name();
     let title = format!(
         "Envelope order spectrum ({method}), band {:.0}–{:.0} Hz — verdict: {}",
         a.band_hz.0, a.band_hz.1, verdict

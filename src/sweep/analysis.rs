@@ -20,6 +20,17 @@ pub enum OrdersRun {
     Off,
 }
 
+impl OrdersRun {
+    /// The name used in sweep files and reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            OrdersRun::TrueSpeed => "true-speed",
+            OrdersRun::EstimatedSpeed => "estimated-speed",
+            OrdersRun::Off => "off",
+        }
+    }
+}
+
 /// Whether a stage runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -152,6 +163,22 @@ impl SweepAnalysis {
             max_accel_rpm_per_s: self.max_accel_rpm_per_s.unwrap_or(d.max_accel_rpm_per_s),
             known_fault,
             ..d
+        }
+    }
+}
+
+#[cfg(test)]
+mod names {
+    use super::OrdersRun;
+
+    #[test]
+    fn names_are_the_serde_names() {
+        for v in [
+            OrdersRun::TrueSpeed,
+            OrdersRun::EstimatedSpeed,
+            OrdersRun::Off,
+        ] {
+            assert_eq!(serde_json::to_value(v).unwrap(), v.name());
         }
     }
 }

@@ -17,7 +17,6 @@ use crate::speed::SpeedProfile;
 use crate::tracker::{track, SpeedTrack};
 
 use super::analysis::{KnownFault, OrdersRun, SweepAnalysis};
-use crate::case::AnalysedChannel;
 
 /// What the analysis of one record found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -105,15 +104,6 @@ pub struct TrackerOutcome {
     pub warnings: Vec<String>,
 }
 
-fn channel_name(c: AnalysedChannel) -> &'static str {
-    match c {
-        AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
-        AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
-        AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
-        AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
-    }
-}
-
 /// Analyses the record at `wav`, simulated by `sim`, as `spec` asks. The
 /// error is a one-line message (the record could not be read).
 pub fn analyse_record(
@@ -121,7 +111,7 @@ pub fn analyse_record(
     sim: &Simulation,
     spec: &SweepAnalysis,
 ) -> Result<AnalysisOutcome, String> {
-    let channel = channel_index(channel_name(spec.channel)).expect("a simulated channel");
+    let channel = channel_index(spec.channel.column()).expect("a simulated channel");
     let rec = read_recording(
         wav,
         &ReadOptions {

@@ -118,14 +118,7 @@ pub fn write_report(
                 status.failed()
             ),
         ),
-        (
-            "order analysis",
-            match analysis.orders {
-                super::OrdersRun::TrueSpeed => "under the true speed".into(),
-                super::OrdersRun::EstimatedSpeed => "under the tracker's estimate".into(),
-                super::OrdersRun::Off => "off".into(),
-            },
-        ),
+        ("order analysis", analysis.orders.name().into()),
         (
             "verdicts correct",
             if orders.is_empty() {

@@ -67,7 +67,7 @@ pub(super) fn beats_control_rows(ctx: &Context, check: &Check, all: &Results) ->
             let name = format!(
                 "{}{line} {} over {control} ({})",
                 family.name(),
-                m.label(),
+                m.name(),
                 ctx.label(r, None)
             );
             let mut o = outcome(name, *kind);
@@ -107,7 +107,7 @@ pub(super) fn above_other_rows(ctx: &Context, check: &Check, all: &Results) -> V
     let mine = ctx.case.simulation.fault;
     ctx.of_variant(*variant)
         .map(|r| {
-            let name = format!("{} above {other} ({})", m.label(), ctx.label(r, None));
+            let name = format!("{} above {other} ({})", m.name(), ctx.label(r, None));
             let mut o = outcome(name, *kind);
             let partner = other_runs.and_then(|(oc, rs)| {
                 rs.iter()
@@ -153,7 +153,7 @@ pub(super) fn grows_rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
         .map(|(s, v)| format!("{s} mm: {v:.4}"))
         .collect();
     let mut o = outcome(
-        format!("{} grows with fault size ({})", m.label(), variant.name()),
+        format!("{} grows with fault size ({})", m.name(), variant.name()),
         *kind,
     );
     (o.expected, o.found, o.bound, o.passed) =

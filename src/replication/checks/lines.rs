@@ -64,12 +64,10 @@ impl Line {
     }
 }
 
-fn explanation(e: Explanation) -> &'static str {
+fn explanation(e: Explanation) -> String {
     match e {
-        Explanation::Shaft => "a shaft line",
-        Explanation::Outer => "the outer family",
-        Explanation::Inner => "the inner family",
-        Explanation::Roller => "the roller family",
+        Explanation::Shaft => "a shaft line".into(),
+        family => format!("the {} family", family.name()),
     }
 }
 

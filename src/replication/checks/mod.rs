@@ -46,7 +46,7 @@ impl<'a> Context<'a> {
             s += &format!(", L0 = {} mm", r.fault_size_mm);
         }
         if let (true, Some(source)) = (self.case.analysis.speed.is_several(), source) {
-            s += &format!(", {}", source.label());
+            s += &format!(", {} speed", source.name());
         }
         s
     }
@@ -81,8 +81,8 @@ fn outcome(name: String, kind: CheckKind) -> CheckOutcome {
 /// A row for a run that has no analysis under the source a check reads.
 fn no_analysis(name: String, kind: CheckKind, source: SpeedSource) -> CheckOutcome {
     let mut o = outcome(name, kind);
-    o.failure = Some(format!("no analysis under the {}", source.label()));
-    o.evidence = format!("the run was not analysed under the {}", source.label());
+    o.failure = Some(format!("no analysis under the {} speed", source.name()));
+    o.evidence = format!("the run was not analysed under the {} speed", source.name());
     o
 }
 
