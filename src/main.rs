@@ -15,7 +15,7 @@ fn main() -> ExitCode {
     match commands::run(cli) {
         Ok(code) => code,
         Err(err) => {
-            eprintln!("axlebox: {}", err.to_string().replace('\n', " "));
+            eprintln!("axlebox: {}", commands::message(&err).replace('\n', " "));
             ExitCode::from(err.exit_code())
         }
     }

@@ -169,6 +169,44 @@ fn bad_input_fails_with_one_line() {
     }
 }
 
+/// A reading option the library refuses is named by the flag the user
+/// wrote, not by the library's field name.
+#[test]
+fn a_refused_reading_option_names_its_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let wav = write_wav(dir.path());
+    let csv = dir.path().join("headerless.csv");
+    std::fs::write(&csv, "1\n2\n3\n").unwrap();
+    let cases: [(&std::path::Path, &[&str], &str); 3] = [
+        (&csv, &[], "sample rate unknown: "),
+        (
+            &wav,
+            &["--var", "x"],
+            "--var does not apply to WAV files (use --channel)",
+        ),
+        (
+            &wav,
+            &["--fs-hz", "1000"],
+            "--fs-hz 1000 contradicts the file's",
+        ),
+    ];
+    for (file, extra, says) in cases {
+        let out = Command::cargo_bin("axlebox")
+            .unwrap()
+            .arg("analyze")
+            .arg(file)
+            .args(["--bearing", "skf-6205", "--speed-rpm", "1500"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{extra:?} succeeded");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(err.contains(says), "{extra:?}: {err}");
+        assert!(err.contains("--"), "{extra:?} names no flag: {err}");
+        assert!(!err.contains("`fs_hz`") && !err.contains("`var`"), "{err}");
+    }
+}
+
 /// `--speed-channel` reads the shaft speed from another channel of the same
 /// file: here the simulator's own `shaft_speed_rpm` beside an outer-fault
 /// record (1 s at 1500 rpm, 51.2 kHz), whose BPFO it must find within

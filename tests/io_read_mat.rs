@@ -24,7 +24,7 @@ fn mat_variables_structs_and_rates() {
             matches!(err, RecordingError::MissingSampleRate { .. }),
             "{err:?}"
         );
-        assert!(check_message(&err, &p).contains("--fs-hz"));
+        assert!(check_message(&err, &p).contains("`fs_hz`"));
         let r = read_recording(&p, &opts(None, None, Some(12_000.0))).unwrap();
         assert_eq!(r.channel, "X001_DE_time");
         assert_eq!(r.samples, [0.5, -1.25, 2.0, 30.0]);

@@ -79,7 +79,7 @@ fn csv_delimiters_and_headerless_files() {
             matches!(err, RecordingError::MissingSampleRate { .. }),
             "{name}: {err:?}"
         );
-        assert!(check_message(&err, &p).contains("--fs-hz"));
+        assert!(check_message(&err, &p).contains("`fs_hz`"));
     }
     // A byte-order mark must not hide the time_s column.
     let p = write(dir.path(), "bomtime.csv", "\u{feff}time_s,x\n0,1\n0.5,2\n");

@@ -11,7 +11,7 @@ pub enum CaseError {
         source: std::io::Error,
     },
     /// The case directory could not be listed.
-    #[error("{path}: cannot read the case directory: {source} (run from the repository root, or pass --cases-dir)")]
+    #[error("{path}: cannot read the case directory: {source}")]
     ReadDir {
         path: PathBuf,
         #[source]

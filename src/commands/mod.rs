@@ -1,6 +1,7 @@
 //! One module per subcommand; `run` dispatches.
 
 mod analyze;
+mod message;
 mod orders;
 mod replicate;
 mod simulate;
@@ -10,6 +11,8 @@ mod sweep;
 use std::process::ExitCode;
 
 use crate::cli::{Cli, Command};
+
+pub use message::message;
 
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {

@@ -230,7 +230,7 @@ fn layout(
 
 fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
     if opts.var.is_some() {
-        return Err(not_applicable(path, "--var", "text", " (use --channel)"));
+        return Err(not_applicable(path, "var", "text", "channel"));
     }
     Ok(())
 }

@@ -1,7 +1,9 @@
 //! Why a recording could not be read, or an output could not be written.
 //!
 //! Every message is one line that names the file, where in it (line, column,
-//! sample index or variable) and the rule that was broken.
+//! sample index or variable) and the rule that was broken. An option is
+//! named by its [`ReadOptions`](super::ReadOptions) field (`fs_hz`, `var`,
+//! `channel`); the binary names the flag that sets it.
 
 use std::path::PathBuf;
 
@@ -22,12 +24,14 @@ pub enum RecordingError {
     )]
     UnknownFormat { path: PathBuf, extension: String },
     /// An option that means nothing for this format was given.
-    #[error("{path}: {option} does not apply to {format} files{hint}")]
+    #[error("{path}: `{option}` does not apply to {format} files, whose signal is chosen by `{instead}`")]
     OptionNotApplicable {
         path: PathBuf,
+        /// The option given ([`ReadOptions`](super::ReadOptions) field).
         option: &'static str,
         format: &'static str,
-        hint: &'static str,
+        /// The option that chooses the signal in this format.
+        instead: &'static str,
     },
     /// The WAV header or data is malformed or uses an unsupported encoding.
     #[error("{path}: invalid WAV: {reason}")]
@@ -75,7 +79,7 @@ pub enum RecordingError {
         tolerance_percent: f64,
     },
     /// No sample rate could be found.
-    #[error("{path}: sample rate unknown: {reason}; pass --fs-hz")]
+    #[error("{path}: sample rate unknown: {reason}; `fs_hz` must give it")]
     MissingSampleRate { path: PathBuf, reason: String },
     /// A sample rate is not a finite positive number.
     #[error("{path}: sample rate {fs_hz} Hz ({source_of_rate}) must be finite and > 0")]
@@ -84,8 +88,8 @@ pub enum RecordingError {
         fs_hz: f64,
         source_of_rate: &'static str,
     },
-    /// `--fs-hz` contradicts the rate stored in the file.
-    #[error("{path}: --fs-hz {given_hz} contradicts the file's {stored_what} ({stored_hz} Hz)")]
+    /// `fs_hz` contradicts the rate stored in the file.
+    #[error("{path}: `fs_hz` {given_hz} Hz contradicts the file's {stored_what} ({stored_hz} Hz)")]
     SampleRateConflict {
         path: PathBuf,
         given_hz: f64,
@@ -102,8 +106,8 @@ pub enum RecordingError {
         var: String,
         available: String,
     },
-    /// `--var` is needed to choose among several (or no) signal vectors.
-    #[error("{path}: {reason}; pass --var (candidates: {candidates})")]
+    /// `var` is needed to choose among several (or no) signal vectors.
+    #[error("{path}: {reason}; `var` must name one (candidates: {candidates})")]
     VariableNotChosen {
         path: PathBuf,
         reason: &'static str,

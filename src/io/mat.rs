@@ -12,7 +12,7 @@ use super::recording::{first_non_finite, not_applicable, reconcile_rate, STORED_
 use super::{ReadOptions, Recording, RecordingError};
 
 /// Suffix of the CWRU drive-end accelerometer variables (`X105_DE_time`),
-/// the default signal when `--var` is absent.
+/// the default signal when `var` is absent.
 const DRIVE_END_SUFFIX: &str = "_DE_time";
 
 /// Scalar fields that store the sample rate next to a signal, in order of
@@ -225,7 +225,7 @@ fn list(names: impl Iterator<Item = String>) -> String {
 
 fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
     if opts.channel.is_some() {
-        return Err(not_applicable(path, "--channel", "MAT", " (use --var)"));
+        return Err(not_applicable(path, "channel", "MAT", "var"));
     }
     Ok(())
 }
@@ -241,7 +241,7 @@ pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, R
         .collect())
 }
 
-/// Read the `--var` vector, or the default one; see [`super::read_recording`].
+/// Read the `var` vector, or the default one; see [`super::read_recording`].
 pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, RecordingError> {
     check_options(path, opts)?;
     let mat = load(path)?;
@@ -295,7 +295,7 @@ pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, Recordi
     })
 }
 
-/// Without `--var`: the one `*_DE_time` vector, else the only vector.
+/// Without `var`: the one `*_DE_time` vector, else the only vector.
 fn default_entry<'e>(
     path: &Path,
     entries: &'e [Entry<'e>],

@@ -176,20 +176,20 @@ fn check_option_rate(path: &Path, opts: &ReadOptions) -> Result<(), RecordingErr
             Err(RecordingError::InvalidSampleRate {
                 path: path.to_path_buf(),
                 fs_hz,
-                source_of_rate: "--fs-hz",
+                source_of_rate: "`fs_hz`",
             })
         }
         _ => Ok(()),
     }
 }
 
-/// Relative disagreement allowed between `--fs-hz` and a rate the file
+/// Relative disagreement allowed between `fs_hz` and a rate the file
 /// stores. Stored rates are exact (WAV header integer, MAT double), so
 /// only floating-point representation noise is tolerated; rates derived
 /// from a `time_s` column use [`csv_in`]'s own tolerance.
 pub(super) const STORED_RATE_REL_TOL: f64 = 1e-9;
 
-/// The rate to use given the file's own rate (if any) and `--fs-hz`.
+/// The rate to use given the file's own rate (if any) and `fs_hz`.
 pub(super) fn reconcile_rate(
     path: &Path,
     stored: Option<(f64, &'static str)>,
@@ -247,12 +247,12 @@ pub(super) fn not_applicable(
     path: &Path,
     option: &'static str,
     format: &'static str,
-    hint: &'static str,
+    instead: &'static str,
 ) -> RecordingError {
     RecordingError::OptionNotApplicable {
         path: path.to_path_buf(),
         option,
         format,
-        hint,
+        instead,
     }
 }

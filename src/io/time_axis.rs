@@ -12,7 +12,7 @@ use super::RecordingError;
 /// two with margin on both sides.
 pub const TIME_STEP_REL_TOL: f64 = 0.05;
 
-/// Relative disagreement allowed between `--fs-hz` and the rate derived
+/// Relative disagreement allowed between `fs_hz` and the rate derived
 /// from the `time_s` column (`(n-1) / (t_last - t_first)`): that estimate is
 /// limited by the printed precision of two timestamps, 0.1 % is met by
 /// timestamps with 4 or more significant digits over the record.

@@ -70,7 +70,7 @@ fn names(path: &Path, channels: u16) -> Vec<String> {
 
 fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
     if opts.var.is_some() {
-        return Err(not_applicable(path, "--var", "WAV", " (use --channel)"));
+        return Err(not_applicable(path, "var", "WAV", "channel"));
     }
     Ok(())
 }

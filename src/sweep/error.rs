@@ -24,10 +24,11 @@ pub enum SweepError {
         key: String,
         rule: String,
     },
-    /// A command-line choice (`--shard`, `--task`, `--x`) the sweep refuses.
-    #[error("{flag} {value}: {rule}")]
+    /// A choice of what to run or draw (`shard`, `task`, `jobs`, the map
+    /// axes `x` and `y`) the sweep refuses; `field` names the option.
+    #[error("{field} {value}: {rule}")]
     Selection {
-        flag: &'static str,
+        field: &'static str,
         value: String,
         rule: String,
     },
@@ -35,6 +36,14 @@ pub enum SweepError {
     /// records, no sweep at all, a damaged marker).
     #[error("{path}: {rule}")]
     Directory { path: PathBuf, rule: String },
+    /// The output directory holds what is not this sweep's: another
+    /// sweep's records, or records without a marker. Another directory is
+    /// the way out.
+    #[error("{path}: {rule}")]
+    Occupied { path: PathBuf, rule: String },
+    /// The directory a merge or report reads has no sweep marker.
+    #[error("{path}: has no {marker}: not a sweep's output directory")]
+    NotASweep { path: PathBuf, marker: &'static str },
     /// A file or directory operation failed while running.
     #[error("{path}: cannot {action}: {source}")]
     Io {

@@ -108,7 +108,7 @@ impl Layout {
     /// Checks that the directory can take `sweep`'s records: absent, empty
     /// of records, or holding this sweep. Writes nothing.
     pub fn check(&self, sweep: &Sweep) -> Result<(), SweepError> {
-        let refuse = |rule: String| SweepError::Directory {
+        let refuse = |rule: String| SweepError::Occupied {
             path: self.root.clone(),
             rule,
         };
@@ -116,21 +116,23 @@ impl Layout {
             return Ok(());
         }
         if !self.root.is_dir() {
-            return Err(refuse("is not a directory".into()));
+            return Err(SweepError::Directory {
+                path: self.root.clone(),
+                rule: "is not a directory".into(),
+            });
         }
         match self.read_marker()? {
             Some(marker) if marker.fingerprint == sweep.fingerprint => Ok(()),
             Some(marker) => Err(refuse(format!(
                 "holds the records of sweep `{}` (fingerprint {}), not of `{}` ({}): a \
-                 changed sweep file is another sweep; choose another --out",
+                 changed sweep file is another sweep",
                 marker.sweep.id,
                 &marker.fingerprint[..marker.fingerprint.len().min(12)],
                 sweep.file.id,
                 &sweep.fingerprint[..12]
             ))),
             None if has_entries(&self.records()) => Err(refuse(format!(
-                "has a records/ directory but no {MARKER}: not an axlebox sweep's output; \
-                 choose another --out"
+                "has a records/ directory but no {MARKER}: not an axlebox sweep's output"
             ))),
             None => Ok(()),
         }
@@ -156,12 +158,9 @@ impl Layout {
     /// The layout under `root` and the sweep its marker holds.
     pub fn open(root: &Path) -> Result<(Self, Sweep), SweepError> {
         let layout = Self::new(root);
-        let marker = layout.read_marker()?.ok_or_else(|| SweepError::Directory {
+        let marker = layout.read_marker()?.ok_or_else(|| SweepError::NotASweep {
             path: root.to_path_buf(),
-            rule: format!(
-                "has no {MARKER}: not a sweep's output directory (`axlebox sweep run FILE \
-                 --out DIR` makes one)"
-            ),
+            marker: MARKER,
         })?;
         let path = layout.marker();
         let sweep = Sweep::new(marker.sweep, &path, None)?;

@@ -24,9 +24,9 @@ pub struct MapAxes {
 /// axes the sweep varies besides the replicates (fault × SNR for the
 /// shipped example).
 pub fn choose_axes(sweep: &Sweep, x: Option<&str>, y: Option<&str>) -> Result<MapAxes, SweepError> {
-    let parse = |flag: &'static str, name: &str| {
+    let parse = |field: &'static str, name: &str| {
         Axis::parse(name).ok_or_else(|| SweepError::Selection {
-            flag,
+            field,
             value: name.to_string(),
             rule: format!(
                 "not an axis; the axes are {}",
@@ -48,14 +48,14 @@ pub fn choose_axes(sweep: &Sweep, x: Option<&str>, y: Option<&str>) -> Result<Ma
         [] => (Axis::Fault, Axis::Replicate),
     };
     let axes = MapAxes {
-        x: x.map(|n| parse("--x", n)).transpose()?.unwrap_or(default_x),
-        y: y.map(|n| parse("--y", n)).transpose()?.unwrap_or(default_y),
+        x: x.map(|n| parse("x", n)).transpose()?.unwrap_or(default_x),
+        y: y.map(|n| parse("y", n)).transpose()?.unwrap_or(default_y),
     };
     if axes.x == axes.y {
         return Err(SweepError::Selection {
-            flag: "--y",
+            field: "y",
             value: axes.y.name().into(),
-            rule: "is the --x axis too: the maps need two different axes".into(),
+            rule: "is the x axis too: the maps need two different axes".into(),
         });
     }
     Ok(axes)

@@ -126,7 +126,7 @@ pub fn run_sweep(
         .num_threads(opts.jobs.max(1))
         .build()
         .map_err(|e| SweepError::Selection {
-            flag: "--jobs",
+            field: "jobs",
             value: opts.jobs.to_string(),
             rule: format!("cannot start that many worker threads: {e}"),
         })?;

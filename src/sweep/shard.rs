@@ -34,7 +34,7 @@ impl Selection {
     /// Parses `--shard K/N`.
     pub fn parse_shard(text: &str) -> Result<Self, SweepError> {
         let bad = |rule: String| SweepError::Selection {
-            flag: "--shard",
+            field: "shard",
             value: text.to_string(),
             rule,
         };
@@ -78,7 +78,7 @@ impl Selection {
     }
 
     /// The tasks of `tasks` this selection takes, in plan order; a task
-    /// that does not exist is an error naming the range or the flag.
+    /// that does not exist is an error naming the range or the option.
     pub fn pick<'a>(&self, tasks: &'a [Task]) -> Result<Vec<&'a Task>, SweepError> {
         match self {
             Selection::All => Ok(tasks.iter().collect()),
@@ -96,7 +96,7 @@ impl Selection {
                     TaskRef::Id(id) => id.clone(),
                 };
                 found.map(|t| vec![t]).ok_or_else(|| SweepError::Selection {
-                    flag: "--task",
+                    field: "task",
                     value,
                     rule: format!(
                         "no such task: give an index 0..={} or an id from `sweep plan`",
@@ -142,7 +142,7 @@ mod tests {
             ("-1/3", "K `-1` is not a whole number"),
         ] {
             let err = Selection::parse_shard(bad).unwrap_err().to_string();
-            assert!(err.starts_with(&format!("--shard {bad}: ")), "{err}");
+            assert!(err.starts_with(&format!("shard {bad}: ")), "{err}");
             assert!(err.contains(says), "{bad}: {err}");
         }
     }

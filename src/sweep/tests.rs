@@ -176,7 +176,7 @@ fn the_maps_default_to_the_last_two_varied_axes_and_refuse_one_axis_twice() {
     let axes = choose_axes(&s, Some("replicates"), None).unwrap();
     assert_eq!((axes.x, axes.y), (Axis::Replicate, Axis::Fault));
     let err = choose_axes(&s, Some("snr_db"), Some("snr_db")).unwrap_err();
-    assert!(err.to_string().starts_with("--y snr_db: "), "{err}");
+    assert!(err.to_string().starts_with("y snr_db: "), "{err}");
     let err = choose_axes(&s, Some("rpm"), None).unwrap_err();
     assert!(
         err.to_string()
