@@ -71,6 +71,7 @@ fn case(dir: &Path, id: &str, fault: &str, analysis: &str, checks: &str) -> Case
         r#"id = "{id}"
 title = "gate test"
 paper = "Sec. 3.3, Fig. 8"
+kind = "simulation"
 
 [simulation]
 bearing = "crh-axlebox"

@@ -117,6 +117,32 @@ pub struct SweepSpec {
     pub fault_sizes_mm: Vec<f64>,
 }
 
+/// Which part of the paper a case replicates: it decides which of the
+/// paper's printed values the case's rows quote.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CaseKind {
+    /// Sec. 3.3: the model under the Eq. 25 profile; its 1× order rows
+    /// quote the simulated orders the paper prints (`reference.rs`).
+    Simulation,
+    /// Sec. 4.2: the model under the experiment's fitted speed.
+    Experiment,
+    /// Not a figure of the paper (the default): no paper value is quoted.
+    #[default]
+    Other,
+}
+
+impl CaseKind {
+    /// The name used in case files and reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            CaseKind::Simulation => "simulation",
+            CaseKind::Experiment => "experiment",
+            CaseKind::Other => "other",
+        }
+    }
+}
+
 /// A case file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -125,8 +151,12 @@ pub struct Case {
     pub id: String,
     /// One-line title.
     pub title: String,
-    /// Paper section and figure replicated, e.g. "Sec. 3.3, Fig. 8".
+    /// Paper section and figure replicated, e.g. "Sec. 3.3, Fig. 8" (shown
+    /// in the report; nothing depends on its wording).
     pub paper: String,
+    /// Which part of the paper the case replicates (default `other`).
+    #[serde(default)]
+    pub kind: CaseKind,
     /// What the reader should know (shown in the report).
     #[serde(default)]
     pub notes: Option<String>,
@@ -254,5 +284,42 @@ mod tests {
         std::fs::write(&path, src).unwrap();
         let msg = load_case(&path).unwrap_err().to_string();
         assert!(msg.contains("`id`"), "{msg}");
+    }
+
+    #[test]
+    fn kind_is_a_typed_field_named_as_written() {
+        for k in [CaseKind::Simulation, CaseKind::Experiment, CaseKind::Other] {
+            assert_eq!(serde_json::to_value(k).unwrap(), k.name());
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
+        assert!(src.contains("\nkind = \"simulation\"\n"));
+        let path = dir.path().join("eq25-outer.toml");
+        std::fs::write(
+            &path,
+            src.replace("kind = \"simulation\"", "kind = \"sec-3.3\""),
+        )
+        .unwrap();
+        let msg = load_case(&path).unwrap_err().to_string();
+        assert!(
+            msg.contains("sec-3.3") && msg.contains("simulation"),
+            "{msg}"
+        );
+        // The title of the paper's section decides nothing.
+        std::fs::write(&path, src.replace("\nkind = \"simulation\"", "")).unwrap();
+        assert_eq!(load_case(&path).unwrap().kind, CaseKind::Other);
+    }
+
+    #[test]
+    fn shipped_cases_run_the_documented_default_integrator() {
+        for p in list_cases(&cases_dir()).unwrap() {
+            let case = load_case(&p).unwrap();
+            assert_eq!(
+                case.simulation.integrator,
+                crate::simulation::default_integrator(),
+                "{}",
+                p.display()
+            );
+        }
     }
 }

@@ -16,7 +16,8 @@ mod speed_source;
 pub use check::{Check, CheckKind, LineCheck, Metric};
 pub use error::CaseError;
 pub use file::{
-    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, HealthyControl, Refit, SweepSpec,
+    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, CaseKind, HealthyControl, Refit,
+    SweepSpec,
 };
 pub use rules::{MAX_WINDOW, MIN_WINDOW_OVER_BOUND};
 pub use speed_source::{SpeedSource, SpeedSources};

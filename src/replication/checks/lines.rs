@@ -13,7 +13,7 @@
 use super::{no_analysis, outcome, Context};
 use crate::analysis::Analysis;
 use crate::bearing::Family;
-use crate::case::LineCheck;
+use crate::case::{CaseKind, LineCheck};
 use crate::diagnosis::{search_line, Explanation, LineSearch};
 use crate::reference::PaperValues;
 use crate::replication::outcome::CheckOutcome;
@@ -268,7 +268,7 @@ pub(super) fn rows(
 
 /// The paper's printed simulated value of a 1× order, for Sec. 3.3 cases.
 fn paper_simulated(ctx: &Context, line: &LineCheck, paper: &PaperValues) -> Option<f64> {
-    if line.k != 1 || !ctx.case.paper.starts_with("Sec. 3.3") {
+    if line.k != 1 || ctx.case.kind != CaseKind::Simulation {
         return None;
     }
     let p = &paper.simulated_printed;
