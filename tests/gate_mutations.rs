@@ -12,6 +12,7 @@
 use std::path::Path;
 use std::sync::OnceLock;
 
+use axlebox::analysis::analyze;
 use axlebox::bearing::CharacteristicOrders;
 use axlebox::case::{load_case, AnalysedChannel, Case, SpeedSource};
 use axlebox::reference::paper_values;
@@ -19,7 +20,6 @@ use axlebox::replication::{
     analysis_options, apply_level_gates, evaluate, simulate_channel, CheckOutcome, Results,
     RunOutcome, RunRole, SourcedAnalysis,
 };
-use axlebox::signal::analyze;
 use axlebox::speed::{SpeedProfile, Tabulated};
 use indicatif::ProgressBar;
 
@@ -71,6 +71,7 @@ fn case(dir: &Path, id: &str, fault: &str, analysis: &str, checks: &str) -> Case
         r#"id = "{id}"
 title = "gate test"
 paper = "Sec. 3.3, Fig. 8"
+kind = "simulation"
 
 [simulation]
 bearing = "crh-axlebox"
@@ -320,8 +321,8 @@ fn the_healthy_control_checked_as_a_fault_case_fails_its_verdict() {
     // Without a level gate the healthy record's spectrum alone names the
     // outer race: its BPFO line from varying compliance is significant.
     assert_eq!(
-        grouped[1][0].first().analysis.diagnosis.kind.name(),
-        "outer"
+        grouped[1][0].first().analysis.diagnosis.kind,
+        Some(axlebox::bearing::Family::Outer)
     );
     apply_level_gates(&cases, &mut grouped);
     let verdict_of = |i: usize| {

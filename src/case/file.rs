@@ -21,6 +21,19 @@ pub enum AnalysedChannel {
     LeftOuterY,
 }
 
+impl AnalysedChannel {
+    /// The simulated record's column this channel is (its name in WAV
+    /// sidecars, CSV headers and reports, with its unit).
+    pub const fn column(self) -> &'static str {
+        match self {
+            AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
+            AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
+            AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
+            AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
+        }
+    }
+}
+
 /// What to do after the first analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -104,6 +117,32 @@ pub struct SweepSpec {
     pub fault_sizes_mm: Vec<f64>,
 }
 
+/// Which part of the paper a case replicates: it decides which of the
+/// paper's printed values the case's rows quote.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CaseKind {
+    /// Sec. 3.3: the model under the Eq. 25 profile; its 1× order rows
+    /// quote the simulated orders the paper prints (`reference.rs`).
+    Simulation,
+    /// Sec. 4.2: the model under the experiment's fitted speed.
+    Experiment,
+    /// Not a figure of the paper (the default): no paper value is quoted.
+    #[default]
+    Other,
+}
+
+impl CaseKind {
+    /// The name used in case files and reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            CaseKind::Simulation => "simulation",
+            CaseKind::Experiment => "experiment",
+            CaseKind::Other => "other",
+        }
+    }
+}
+
 /// A case file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -112,8 +151,12 @@ pub struct Case {
     pub id: String,
     /// One-line title.
     pub title: String,
-    /// Paper section and figure replicated, e.g. "Sec. 3.3, Fig. 8".
+    /// Paper section and figure replicated, e.g. "Sec. 3.3, Fig. 8" (shown
+    /// in the report; nothing depends on its wording).
     pub paper: String,
+    /// Which part of the paper the case replicates (default `other`).
+    #[serde(default)]
+    pub kind: CaseKind,
     /// What the reader should know (shown in the report).
     #[serde(default)]
     pub notes: Option<String>,
@@ -144,21 +187,29 @@ impl Case {
         deps
     }
 
-    /// The (variant, fault size in mm) of every run, in a fixed order.
-    pub fn runs(&self) -> Vec<(Variant, f64)> {
+    /// The simulation of every run: `[simulation]` under each variant and
+    /// fault size of `[sweep]`, variants outermost, in file order.
+    pub fn runs(&self) -> Vec<SimulationSpec> {
+        let base = &self.simulation;
         let variants = if self.sweep.variants.is_empty() {
-            vec![self.simulation.variant]
+            vec![base.variant]
         } else {
             self.sweep.variants.clone()
         };
         let sizes = if self.sweep.fault_sizes_mm.is_empty() {
-            vec![self.simulation.fault_size_mm]
+            vec![base.fault_size_mm]
         } else {
             self.sweep.fault_sizes_mm.clone()
         };
         variants
             .iter()
-            .flat_map(|&v| sizes.iter().map(move |&s| (v, s)))
+            .flat_map(|&variant| {
+                sizes.iter().map(move |&fault_size_mm| SimulationSpec {
+                    variant,
+                    fault_size_mm,
+                    ..base.clone()
+                })
+            })
             .collect()
     }
 }
@@ -233,5 +284,42 @@ mod tests {
         std::fs::write(&path, src).unwrap();
         let msg = load_case(&path).unwrap_err().to_string();
         assert!(msg.contains("`id`"), "{msg}");
+    }
+
+    #[test]
+    fn kind_is_a_typed_field_named_as_written() {
+        for k in [CaseKind::Simulation, CaseKind::Experiment, CaseKind::Other] {
+            assert_eq!(serde_json::to_value(k).unwrap(), k.name());
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
+        assert!(src.contains("\nkind = \"simulation\"\n"));
+        let path = dir.path().join("eq25-outer.toml");
+        std::fs::write(
+            &path,
+            src.replace("kind = \"simulation\"", "kind = \"sec-3.3\""),
+        )
+        .unwrap();
+        let msg = load_case(&path).unwrap_err().to_string();
+        assert!(
+            msg.contains("sec-3.3") && msg.contains("simulation"),
+            "{msg}"
+        );
+        // The title of the paper's section decides nothing.
+        std::fs::write(&path, src.replace("\nkind = \"simulation\"", "")).unwrap();
+        assert_eq!(load_case(&path).unwrap().kind, CaseKind::Other);
+    }
+
+    #[test]
+    fn shipped_cases_run_the_documented_default_integrator() {
+        for p in list_cases(&cases_dir()).unwrap() {
+            let case = load_case(&p).unwrap();
+            assert_eq!(
+                case.simulation.integrator,
+                crate::simulation::default_integrator(),
+                "{}",
+                p.display()
+            );
+        }
     }
 }

@@ -13,10 +13,11 @@ mod file;
 mod rules;
 mod speed_source;
 
-pub use check::{expected_verdict, Check, CheckKind, Family, LineCheck, Metric};
+pub use check::{Check, CheckKind, LineCheck, Metric};
 pub use error::CaseError;
 pub use file::{
-    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, HealthyControl, Refit, SweepSpec,
+    list_cases, load_case, AnalysedChannel, AnalysisSpec, Case, CaseKind, HealthyControl, Refit,
+    SweepSpec,
 };
 pub use rules::{MAX_WINDOW, MIN_WINDOW_OVER_BOUND};
 pub use speed_source::{SpeedSource, SpeedSources};

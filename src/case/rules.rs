@@ -2,8 +2,7 @@
 
 use std::path::Path;
 
-use super::{expected_verdict, Case, CaseError, Check, LineCheck};
-use crate::model::FaultKind;
+use super::{Case, CaseError, Check, LineCheck};
 
 /// A search window must be at least this many times its bound on each
 /// side: a window no wider than the bound cannot hold a failing value, so
@@ -100,7 +99,7 @@ pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
     for (i, check) in case.checks.iter().enumerate() {
         let key = |field: &str| format!("checks[{i}].{field}");
         let variant = check.variant();
-        if !runs.iter().any(|(v, _)| *v == variant) {
+        if !runs.iter().any(|run| run.variant == variant) {
             return Err(invalid(
                 key("variant"),
                 format!("`{}` is not among the case's variants", variant.name()),
@@ -111,8 +110,8 @@ pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
                 return Err(invalid(
                     key("speed"),
                     format!(
-                        "reads the {}, which `[analysis] speed` does not list",
-                        source.label()
+                        "reads the {} speed, which `[analysis] speed` does not list",
+                        source.name()
                     ),
                 ));
             }
@@ -164,14 +163,14 @@ pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
             Check::Diagnosis { expected, .. } => {
                 let gated =
                     analysis.healthy_control.is_some() || analysis.healthy_band_rms_m_s2.is_some();
-                if *expected != FaultKind::None && !gated {
+                if let (Some(family), false) = (expected, gated) {
                     return Err(invalid(
                         key("expected"),
                         format!(
                             "names a `{}` fault, but the case has no level gate: a healthy \
                              bearing's spectrum shows BPFO too (varying compliance), so set \
                              `[analysis] healthy_control` or `healthy_band_rms_m_s2`",
-                            expected_verdict(*expected).name()
+                            family.name()
                         ),
                     ));
                 }

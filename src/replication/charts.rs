@@ -1,12 +1,13 @@
 //! The charts of one run, drawn while its samples are still in memory.
 
 use super::outcome::SpeedComparison;
+use crate::analysis::Analysis;
 use crate::bearing::CharacteristicOrders;
+use crate::case::SpeedSource;
 use crate::report::{
     lines, order_spectrum, waveform, Channel, Frame, LegendPosition, LinesChart, OrderFamily, Peak,
     ReportError, Series, SpectrumChart, Stroke, WaveformChart,
 };
-use crate::signal::{Analysis, OrderMethod};
 use crate::speed::SpeedProfile;
 
 /// A rendered chart and its caption.
@@ -35,9 +36,9 @@ pub struct RunCharts<'a> {
     pub truth: &'a SpeedProfile,
     /// Estimated speed, when an analysis estimated it.
     pub speed: Option<&'a SpeedComparison>,
-    /// The analyses, each with its speed source's name when the run has
-    /// more than one.
-    pub spectra: Vec<(Option<&'a str>, &'a Analysis)>,
+    /// The analyses, each with its speed source when the run has more
+    /// than one.
+    pub spectra: Vec<(Option<SpeedSource>, &'a Analysis)>,
     /// Theory orders.
     pub orders: &'a CharacteristicOrders,
 }
@@ -121,7 +122,7 @@ impl RunCharts<'_> {
     }
 
     /// The order spectrum of one analysis, its significant lines marked.
-    fn spectrum(&self, source: Option<&str>, a: &Analysis) -> Result<Chart, ReportError> {
+    fn spectrum(&self, source: Option<SpeedSource>, a: &Analysis) -> Result<Chart, ReportError> {
         let peaks: Vec<Peak> = a
             .faults
             .iter()
@@ -156,19 +157,19 @@ impl RunCharts<'_> {
                     &format!(
                         "Order spectrum ({}{}, {}, band {:.0}-{:.0} Hz)",
                         self.label,
-                        source.map_or(String::new(), |s| format!(", {s}")),
-                        method_name(a.method),
-                        a.band_hz.0,
-                        a.band_hz.1
+                        source.map_or(String::new(), |s| format!(", {} speed", s.name())),
+                        a.signal.method.name(),
+                        a.signal.band_hz.0,
+                        a.signal.band_hz.1
                     ),
                     "order (multiples of shaft speed)",
                     "amplitude of the normalised squared envelope",
                 ),
-                order_range: Some((0.0, a.max_order)),
+                order_range: Some((0.0, a.signal.max_order)),
                 families,
             },
-            &a.spectrum.order,
-            &a.spectrum.amplitude,
+            &a.signal.spectrum.order,
+            &a.signal.spectrum.amplitude,
             &peaks,
         )?;
         // The verdict is not in the caption: the chart is drawn before a
@@ -176,17 +177,9 @@ impl RunCharts<'_> {
         Ok(Chart {
             caption: format!(
                 "Envelope order spectrum{}, significant lines marked",
-                source.map_or(String::new(), |s| format!(" ({s})")),
+                source.map_or(String::new(), |s| format!(" ({} speed)", s.name())),
             ),
             png: spectrum,
         })
-    }
-}
-
-/// The spectrum method in words.
-pub fn method_name(m: OrderMethod) -> &'static str {
-    match m {
-        OrderMethod::ComputedOrderTracking => "computed order tracking",
-        OrderMethod::AngleTime => "angle-time",
     }
 }

@@ -2,11 +2,10 @@
 
 use std::path::Path;
 
-use super::charts::method_name;
-use super::checks::case_family;
-use super::outcome::{CaseOutcome, CheckOutcome};
+use super::outcome::{run_label, CaseOutcome, CheckOutcome};
 use super::ReplicationError;
-use crate::case::{Case, CheckKind, Family, Metric};
+use crate::bearing::{fault_name, Family};
+use crate::case::{Case, CheckKind, Metric};
 use crate::model::Variant;
 use crate::report::html::{index_page, write_html, Heading, Page, ResultRow, SearchCells, Status};
 use crate::report::{
@@ -97,7 +96,7 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
     if case.sweep.fault_sizes_mm.len() < 2 {
         return Ok(None);
     }
-    let family = case_family(case).unwrap_or(Family::Outer);
+    let family = case.simulation.fault.unwrap_or(Family::Outer);
     let data: Vec<SweepData> = [Variant::Paper, Variant::Consistent]
         .into_iter()
         .map(|variant| {
@@ -216,18 +215,18 @@ pub fn write_pages(
         for (i, run) in o.runs.iter().enumerate() {
             page.heading(
                 Heading::Subsection,
-                &format!("{}, L0 = {} mm", run.variant.name(), run.fault_size_mm),
+                &run_label(run.variant, run.fault_size_mm),
             );
             for sa in &run.analyses {
                 let a = &sa.analysis;
                 page.paragraph(&format!(
-                    "{}: band {:.0}-{:.0} Hz ({}); {:.1} revolutions analysed; verdict `{}`: {}{}",
-                    sa.speed_source.label(),
-                    a.band_hz.0,
-                    a.band_hz.1,
-                    method_name(a.method),
-                    a.revolutions,
-                    a.diagnosis.kind.name(),
+                    "{} speed: band {:.0}-{:.0} Hz ({}); {:.1} revolutions analysed; verdict `{}`: {}{}",
+                    sa.speed_source.name(),
+                    a.signal.band_hz.0,
+                    a.signal.band_hz.1,
+                    a.signal.method.name(),
+                    a.signal.revolutions,
+                    fault_name(a.diagnosis.kind),
                     a.diagnosis.reason,
                     sa.level_gate.as_ref().map_or(String::new(), |g| format!(
                         " (level gate: {})",

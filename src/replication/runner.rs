@@ -6,13 +6,14 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::sync::Mutex;
 
 use super::charts::RunCharts;
-use super::outcome::{RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
+use super::outcome::{run_label, RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
 use super::schedule::{jobs, Queue, Task};
-use super::speed::{estimate_speed, fault_family};
+use super::speed::estimate_speed;
 use super::ReplicationError;
+use crate::analysis::{analyze, Analysis, AnalysisOptions};
 use crate::case::{AnalysedChannel, Case, Refit, SpeedSource};
 use crate::model::SampledBearings;
-use crate::signal::{analyze, AnalysisOptions, BandSelection};
+use crate::signal::BandSelection;
 use crate::simulation::{channel_index, NoisePlan, PowerTally, Simulation, SimulationSpec};
 use crate::speed::{BelowZero, SpeedProfile, SpeedSpec};
 
@@ -42,15 +43,7 @@ pub fn run_all(
 ) -> Result<Vec<Vec<RunOutcome>>, ReplicationError> {
     let tasks: Vec<Task> = cases
         .iter()
-        .flat_map(|case| {
-            case.runs()
-                .into_iter()
-                .map(move |(variant, fault_size_mm)| Task {
-                    case,
-                    variant,
-                    fault_size_mm,
-                })
-        })
+        .flat_map(|case| case.runs().into_iter().map(move |spec| Task { case, spec }))
         .collect();
     let multi = match opts.progress {
         Progress::Bars => MultiProgress::with_draw_target(ProgressDrawTarget::stderr()),
@@ -90,8 +83,8 @@ pub fn run_all(
                 bar.set_prefix(format!(
                     "{} {} {} mm",
                     first.case.id,
-                    first.variant.name(),
-                    first.fault_size_mm
+                    first.spec.variant.name(),
+                    first.spec.fault_size_mm
                 ));
                 let job_tasks: Vec<&Task> = job.tasks.iter().map(|&i| &tasks[i]).collect();
                 let outs = run_job(&job_tasks, &controls, &bar);
@@ -121,15 +114,6 @@ pub fn run_all(
     Ok(grouped)
 }
 
-fn channel_name(c: AnalysedChannel) -> &'static str {
-    match c {
-        AnalysedChannel::RightOuterY => "right_outer_y_m_s2",
-        AnalysedChannel::RightOuterX => "right_outer_x_m_s2",
-        AnalysedChannel::RightResonator => "right_resonator_y_m_s2",
-        AnalysedChannel::LeftOuterY => "left_outer_y_m_s2",
-    }
-}
-
 /// Simulates `spec` and returns the analysed channel (noise added when the
 /// spec asks for it) and the simulation: the record a replication run
 /// analyses.
@@ -147,7 +131,7 @@ pub fn simulate_channel(
         AnalysedChannel::LeftOuterY => SampledBearings::Both,
     };
     let sim = Simulation::new(spec)?.with_sampled_bearings(sampled);
-    let ch = channel_index(channel_name(channel)).expect("known channel");
+    let ch = channel_index(channel.column()).expect("known channel");
     let mut x = Vec::with_capacity(sim.n_samples());
     let mut tally = PowerTally::default();
     sim.run(bar, |_, frame| {
@@ -167,13 +151,11 @@ pub fn simulate_channel(
 /// level gate is the fixed limit, if the case gives one; a healthy
 /// control's is applied after every run, `level.rs`).
 pub fn analysis_options(case: &Case) -> AnalysisOptions {
-    let mut opts = AnalysisOptions {
-        method: case.analysis.method,
-        ..AnalysisOptions::default()
-    };
+    let mut opts = AnalysisOptions::default();
+    opts.signal.method = case.analysis.method;
     opts.diagnosis.min_band_rms = case.analysis.healthy_band_rms_m_s2;
     if let Some([lo_hz, hi_hz]) = case.analysis.band_hz {
-        opts.band = BandSelection::Fixed { lo_hz, hi_hz };
+        opts.signal.band = BandSelection::Fixed { lo_hz, hi_hz };
     }
     opts
 }
@@ -186,8 +168,7 @@ fn run_job(
     bar: &ProgressBar,
 ) -> Vec<Result<RunOutcome, ReplicationError>> {
     let started = Instant::now();
-    let spec = tasks[0].spec();
-    let simulated = simulate_channel(&spec, tasks[0].case.analysis.channel, bar);
+    let simulated = simulate_channel(&tasks[0].spec, tasks[0].case.analysis.channel, bar);
     // Each run's wall time counts the shared simulation: what the run
     // alone would have taken.
     let sim_s = started.elapsed().as_secs_f64();
@@ -200,8 +181,8 @@ fn run_job(
             let shared = format!(
                 "its simulation is that of {} {} {} mm, which failed",
                 first.case.id,
-                first.variant.name(),
-                first.fault_size_mm
+                first.spec.variant.name(),
+                first.spec.fault_size_mm
             );
             std::iter::once(Err(e))
                 .chain(
@@ -232,8 +213,8 @@ fn run_job(
                             RunRole::Other
                         };
                         let mut run = RunOutcome::new(
-                            task.variant,
-                            task.fault_size_mm,
+                            task.spec.variant,
+                            task.spec.fault_size_mm,
                             (&x, sim.spec().fs_hz),
                             first.analyses,
                             role,
@@ -295,7 +276,7 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
                     &orders,
                     sim.speed(),
                     case.analysis.fit_degree,
-                    fault_family(spec.fault, spec.variant),
+                    spec.fault_line().map(Into::into),
                 )?;
                 (est.profile, Some(est.comparison))
             }
@@ -308,18 +289,18 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
             level_gate: None,
         });
     }
-    let label = format!("{}, L0 = {} mm", task.variant.name(), task.fault_size_mm);
+    let label = run_label(task.spec.variant, task.spec.fault_size_mm);
     let several = case.analysis.speed.is_several();
     let charts = RunCharts {
         label: &label,
         samples: x,
         fs_hz: fs,
-        channel: channel_name(case.analysis.channel),
+        channel: case.analysis.channel.column(),
         truth: sim.speed(),
         speed: analyses.iter().find_map(|a| a.speed.as_ref()),
         spectra: analyses
             .iter()
-            .map(|a| (several.then(|| a.speed_source.label()), &a.analysis))
+            .map(|a| (several.then_some(a.speed_source), &a.analysis))
             .collect(),
         orders: &orders,
     }
@@ -335,11 +316,11 @@ fn refit(
     estimated: Option<&SpeedComparison>,
     sim: &Simulation,
     bar: &ProgressBar,
-) -> Result<Option<crate::signal::Analysis>, ReplicationError> {
+) -> Result<Option<Analysis>, ReplicationError> {
     let case = task.case;
     match (case.analysis.refit, estimated) {
         (Refit::ResimulateWithFit, Some(cmp)) if !cmp.fit_coefficients_rpm.is_empty() => {
-            let mut refit = task.spec();
+            let mut refit = task.spec.clone();
             // The fit may dip below zero at the run's slow ends: the shaft
             // is at rest there.
             refit.speed = SpeedSpec::Polynomial {

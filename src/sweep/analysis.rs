@@ -1,8 +1,9 @@
 //! The optional `[analysis]` table of a sweep: what runs on each record
 //! once it is written (`outcome` runs it and holds what it found).
 
+use crate::analysis::AnalysisOptions;
 use crate::case::AnalysedChannel;
-use crate::signal::{AnalysisOptions, BandSelection, OrderMethod};
+use crate::signal::{BandSelection, OrderMethod};
 use crate::tracker::{Family, TrackerOptions};
 
 use super::axes::AxisError;
@@ -17,6 +18,17 @@ pub enum OrdersRun {
     EstimatedSpeed,
     /// No order analysis.
     Off,
+}
+
+impl OrdersRun {
+    /// The name used in sweep files and reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            OrdersRun::TrueSpeed => "true-speed",
+            OrdersRun::EstimatedSpeed => "estimated-speed",
+            OrdersRun::Off => "off",
+        }
+    }
 }
 
 /// Whether a stage runs.
@@ -134,13 +146,11 @@ impl SweepAnalysis {
     }
 
     pub(super) fn order_options(&self) -> AnalysisOptions {
-        let mut opts = AnalysisOptions {
-            method: self.method,
-            ..AnalysisOptions::default()
-        };
+        let mut opts = AnalysisOptions::default();
+        opts.signal.method = self.method;
         opts.diagnosis.min_band_rms = self.healthy_band_rms_m_s2;
         if let Some([lo_hz, hi_hz]) = self.band_hz {
-            opts.band = BandSelection::Fixed { lo_hz, hi_hz };
+            opts.signal.band = BandSelection::Fixed { lo_hz, hi_hz };
         }
         opts
     }
@@ -153,6 +163,22 @@ impl SweepAnalysis {
             max_accel_rpm_per_s: self.max_accel_rpm_per_s.unwrap_or(d.max_accel_rpm_per_s),
             known_fault,
             ..d
+        }
+    }
+}
+
+#[cfg(test)]
+mod names {
+    use super::OrdersRun;
+
+    #[test]
+    fn names_are_the_serde_names() {
+        for v in [
+            OrdersRun::TrueSpeed,
+            OrdersRun::EstimatedSpeed,
+            OrdersRun::Off,
+        ] {
+            assert_eq!(serde_json::to_value(v).unwrap(), v.name());
         }
     }
 }

@@ -11,11 +11,12 @@
 //! lines: or no main line present either).
 
 use super::{no_analysis, outcome, Context};
-use crate::case::LineCheck;
+use crate::analysis::Analysis;
+use crate::bearing::Family;
+use crate::case::{CaseKind, LineCheck};
 use crate::diagnosis::{search_line, Explanation, LineSearch};
 use crate::reference::PaperValues;
 use crate::replication::outcome::CheckOutcome;
-use crate::signal::Analysis;
 
 /// What one harmonic's search came to against a bound.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,12 +64,10 @@ impl Line {
     }
 }
 
-fn explanation(e: Explanation) -> &'static str {
+fn explanation(e: Explanation) -> String {
     match e {
-        Explanation::Shaft => "a shaft line",
-        Explanation::Outer => "the outer family",
-        Explanation::Inner => "the inner family",
-        Explanation::Roller => "the roller family",
+        Explanation::Shaft => "a shaft line".into(),
+        family => format!("the {} family", family.name()),
     }
 }
 
@@ -87,11 +86,11 @@ fn judge(
     window: f64,
     opts: &crate::diagnosis::DiagnosisOptions,
 ) -> Option<Judged> {
-    let kind = line.family.verdict();
+    let kind = line.family;
     let finding = a.faults.iter().find(|f| f.kind == kind)?;
     let search_k = |k: usize| {
         search_line(
-            &a.spectrum,
+            &a.signal.spectrum,
             &a.faults,
             kind,
             k,
@@ -103,7 +102,7 @@ fn judge(
     let k = line.k as usize;
     let search = search_k(k);
     let state = Line::of(&search, line.bound);
-    let main_k = kind.main_harmonics();
+    let main_k = crate::diagnosis::main_harmonics(kind);
     let mains = if k > main_k {
         (1..=main_k)
             .map(|j| (j, Line::of(&search_k(j), line.bound)))
@@ -251,7 +250,7 @@ pub(super) fn rows(
             (None, Expect::Present) => Some("absent".into()),
             (None, Expect::Absent) => None,
             (Some(j), _) => {
-                fill(&mut o, &j, a.spectrum.resolution_orders);
+                fill(&mut o, &j, a.signal.spectrum.resolution_orders);
                 match expect {
                     Expect::Present => order_outcome(&j),
                     Expect::Absent => absent_outcome(&j),
@@ -269,13 +268,13 @@ pub(super) fn rows(
 
 /// The paper's printed simulated value of a 1× order, for Sec. 3.3 cases.
 fn paper_simulated(ctx: &Context, line: &LineCheck, paper: &PaperValues) -> Option<f64> {
-    if line.k != 1 || !ctx.case.paper.starts_with("Sec. 3.3") {
+    if line.k != 1 || ctx.case.kind != CaseKind::Simulation {
         return None;
     }
     let p = &paper.simulated_printed;
     Some(match line.family {
-        crate::case::Family::Outer => p.outer_order,
-        crate::case::Family::Inner => p.inner_order,
-        crate::case::Family::Roller => p.roller_order,
+        Family::Outer => p.outer_order,
+        Family::Inner => p.inner_order,
+        Family::Roller => p.roller_order,
     })
 }

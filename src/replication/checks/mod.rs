@@ -9,8 +9,8 @@ mod verdict;
 pub use levels::metric_of;
 
 use super::outcome::{CheckOutcome, RunOutcome};
-use crate::case::{Case, Check, CheckKind, Family, SpeedSource};
-use crate::model::{FaultKind, Variant};
+use crate::case::{Case, Check, CheckKind, SpeedSource};
+use crate::model::Variant;
 use crate::reference::PaperValues;
 use lines::Expect;
 
@@ -23,16 +23,6 @@ pub struct Results<'a> {
 impl<'a> Results<'a> {
     fn runs_of(&self, id: &str) -> Option<(&'a Case, &'a [RunOutcome])> {
         self.cases.iter().find(|(c, _)| c.id == id).copied()
-    }
-}
-
-/// The family a case's fault belongs to (None for a healthy case).
-pub fn case_family(case: &Case) -> Option<Family> {
-    match case.simulation.fault {
-        FaultKind::Outer => Some(Family::Outer),
-        FaultKind::Inner => Some(Family::Inner),
-        FaultKind::Roller => Some(Family::Roller),
-        FaultKind::None => None,
     }
 }
 
@@ -56,7 +46,7 @@ impl<'a> Context<'a> {
             s += &format!(", L0 = {} mm", r.fault_size_mm);
         }
         if let (true, Some(source)) = (self.case.analysis.speed.is_several(), source) {
-            s += &format!(", {}", source.label());
+            s += &format!(", {} speed", source.name());
         }
         s
     }
@@ -91,8 +81,8 @@ fn outcome(name: String, kind: CheckKind) -> CheckOutcome {
 /// A row for a run that has no analysis under the source a check reads.
 fn no_analysis(name: String, kind: CheckKind, source: SpeedSource) -> CheckOutcome {
     let mut o = outcome(name, kind);
-    o.failure = Some(format!("no analysis under the {}", source.label()));
-    o.evidence = format!("the run was not analysed under the {}", source.label());
+    o.failure = Some(format!("no analysis under the {} speed", source.name()));
+    o.evidence = format!("the run was not analysed under the {} speed", source.name());
     o
 }
 
