@@ -11,10 +11,9 @@
 
 use std::path::{Path, PathBuf};
 
-use axlebox::bearing::CharacteristicOrders;
+use axlebox::bearing::{self, CharacteristicOrders};
 use axlebox::case::{list_cases, load_case, AnalysedChannel, Case};
 use axlebox::io::{read_recording, ChannelSelector, ReadOptions, WavSink};
-use axlebox::model::{FaultKind, Variant};
 use axlebox::replication::simulate_channel;
 use axlebox::simulation::{NoiseEnvelope, NoiseSpec, Simulation, SimulationSpec};
 use axlebox::tracker::Family;
@@ -73,28 +72,13 @@ pub struct Record {
     pub simulated_now: bool,
 }
 
-/// The tracker's comb family for a simulated fault: the line the variant
-/// produces (BSF under the paper's literal roller rule, 2×BSF with
-/// physical kinematics), as the replication's speed checks use.
-pub fn simulated_family(kind: FaultKind, variant: Variant) -> Option<Family> {
-    match (kind, variant) {
-        (FaultKind::None, _) => None,
-        (FaultKind::Outer, _) => Some(Family::Outer),
-        (FaultKind::Inner, _) => Some(Family::Inner),
-        (FaultKind::Roller, Variant::Paper) => Some(Family::RollerSpin),
-        (FaultKind::Roller, Variant::Consistent) => Some(Family::RollerBothRaces),
-    }
-}
-
 /// A real file's family: a ball defect strikes both races (2×BSF).
-fn real_family(kind: axlebox::diagnosis::FaultKind) -> Option<Family> {
-    use axlebox::diagnosis::FaultKind as K;
-    match kind {
-        K::Outer => Some(Family::Outer),
-        K::Inner => Some(Family::Inner),
-        K::Roller => Some(Family::RollerBothRaces),
-        K::None => None,
-    }
+fn real_family(family: Option<bearing::Family>) -> Option<Family> {
+    family.map(|f| match f {
+        bearing::Family::Outer => Family::Outer,
+        bearing::Family::Inner => Family::Inner,
+        bearing::Family::Roller => Family::RollerBothRaces,
+    })
 }
 
 /// The family's fundamental order (the comparison tracker's comb).
@@ -118,13 +102,10 @@ pub fn plans(cases_dir: &Path, realdata: Option<&Path>) -> Result<Vec<RecordPlan
     }
     for case in &cases {
         let several_sizes = case.sweep.fault_sizes_mm.len() > 1;
-        for (variant, size) in case.runs() {
-            let mut spec = case.simulation.clone();
-            spec.variant = variant;
-            spec.fault_size_mm = size;
-            let mut name = format!("{} {}", case.id, variant.name());
+        for spec in case.runs() {
+            let mut name = format!("{} {}", case.id, spec.variant.name());
             if several_sizes {
-                name.push_str(&format!(" {size} mm"));
+                name.push_str(&format!(" {} mm", spec.fault_size_mm));
             }
             out.push(simulated(name, spec, case.analysis.channel));
         }
@@ -133,13 +114,10 @@ pub fn plans(cases_dir: &Path, realdata: Option<&Path>) -> Result<Vec<RecordPlan
         let Some(case) = cases.iter().find(|c| c.id == id) else {
             return Err(format!("{}: no case {id}", cases_dir.display()));
         };
-        for (variant, size) in case.runs() {
-            let mut spec = case.simulation.clone();
-            spec.variant = variant;
-            spec.fault_size_mm = size;
+        for mut spec in case.runs() {
             spec.fs_hz = LOW_RATE_HZ;
             spec.noise = Some(LOW_RATE_NOISE);
-            let name = format!("{id} {} 51.2 kHz 0 dB", variant.name());
+            let name = format!("{id} {} 51.2 kHz 0 dB", spec.variant.name());
             out.push(simulated(name, spec, case.analysis.channel));
         }
     }
@@ -164,7 +142,10 @@ pub fn plans(cases_dir: &Path, realdata: Option<&Path>) -> Result<Vec<RecordPlan
 fn simulated(name: String, spec: SimulationSpec, channel: AnalysedChannel) -> RecordPlan {
     RecordPlan {
         name,
-        known: simulated_family(spec.fault, spec.variant),
+        // The line the variant produces (BSF under the paper's literal
+        // roller rule, 2×BSF with physical kinematics), as the replication's
+        // speed checks use.
+        known: spec.fault_line().map(Family::from),
         source: Source::Simulated {
             spec: Box::new(spec),
             channel,
