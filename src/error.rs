@@ -34,9 +34,6 @@ pub enum Error {
     /// The order analysis.
     #[error(transparent)]
     Analysis(#[from] crate::signal::AnalysisError),
-    /// Drawing an analysis figure.
-    #[error(transparent)]
-    Plot(#[from] crate::signal::plot::PlotError),
     /// A replication run.
     #[error(transparent)]
     Replication(#[from] crate::replication::ReplicationError),

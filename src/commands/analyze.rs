@@ -3,11 +3,12 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use axlebox::analysis::{analyze, Analysis, AnalysisOptions};
+use axlebox::analysis::{analyze, spectrum_png, Analysis, AnalysisOptions};
 use axlebox::bearing::fault_name;
 use axlebox::bearing::{resolve_bearing, CharacteristicOrders};
 use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions, Recording};
-use axlebox::signal::{plot, AnalysisError, BandSelection, OrderMethod};
+use axlebox::report::write_png;
+use axlebox::signal::{AnalysisError, BandSelection, OrderMethod};
 use axlebox::speed::{SpeedProfile, SpeedSpec, Tabulated};
 use axlebox::tracker::track;
 use serde_json::json;
@@ -219,7 +220,20 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
                 .file_stem()
                 .map_or("recording".into(), |s| s.to_string_lossy())
         ));
-        plot::order_spectrum_png(&png, &a.signal, fault_name(a.diagnosis.kind), &orders)?;
+        std::fs::create_dir_all(dir).map_err(|source| {
+            axlebox::Error::Usage(format!(
+                "{}: cannot create report directory: {source}",
+                dir.display()
+            ))
+        })?;
+        let title = format!(
+            "Envelope order spectrum ({}, band {:.0}-{:.0} Hz), verdict: {}",
+            a.signal.method.name(),
+            a.signal.band_hz.0,
+            a.signal.band_hz.1,
+            fault_name(a.diagnosis.kind)
+        );
+        write_png(&png, &spectrum_png(&a, &orders, &title)?)?;
         println!("wrote {}", png.display());
     }
     Ok(ExitCode::SUCCESS)

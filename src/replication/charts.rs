@@ -1,12 +1,12 @@
 //! The charts of one run, drawn while its samples are still in memory.
 
 use super::outcome::SpeedComparison;
-use crate::analysis::Analysis;
+use crate::analysis::{spectrum_png, Analysis};
 use crate::bearing::CharacteristicOrders;
 use crate::case::SpeedSource;
 use crate::report::{
-    lines, order_spectrum, waveform, Channel, Frame, LegendPosition, LinesChart, OrderFamily, Peak,
-    ReportError, Series, SpectrumChart, Stroke, WaveformChart,
+    lines, waveform, Channel, Frame, LegendPosition, LinesChart, ReportError, Series, Stroke,
+    WaveformChart,
 };
 use crate::speed::SpeedProfile;
 
@@ -123,55 +123,15 @@ impl RunCharts<'_> {
 
     /// The order spectrum of one analysis, its significant lines marked.
     fn spectrum(&self, source: Option<SpeedSource>, a: &Analysis) -> Result<Chart, ReportError> {
-        let peaks: Vec<Peak> = a
-            .faults
-            .iter()
-            .flat_map(|f| f.harmonics.iter())
-            .filter(|h| h.significant)
-            .map(|h| Peak {
-                order: h.found_order,
-                amplitude: h.amplitude,
-            })
-            .collect();
-        let o = self.orders;
-        let families = vec![
-            OrderFamily {
-                name: "BPFO".into(),
-                order: o.bpfo,
-                harmonics: 3,
-            },
-            OrderFamily {
-                name: "BPFI".into(),
-                order: o.bpfi,
-                harmonics: 3,
-            },
-            OrderFamily {
-                name: "BSF".into(),
-                order: o.bsf,
-                harmonics: 3,
-            },
-        ];
-        let spectrum = order_spectrum(
-            &SpectrumChart {
-                frame: Frame::new(
-                    &format!(
-                        "Order spectrum ({}{}, {}, band {:.0}-{:.0} Hz)",
-                        self.label,
-                        source.map_or(String::new(), |s| format!(", {} speed", s.name())),
-                        a.signal.method.name(),
-                        a.signal.band_hz.0,
-                        a.signal.band_hz.1
-                    ),
-                    "order (multiples of shaft speed)",
-                    "amplitude of the normalised squared envelope",
-                ),
-                order_range: Some((0.0, a.signal.max_order)),
-                families,
-            },
-            &a.signal.spectrum.order,
-            &a.signal.spectrum.amplitude,
-            &peaks,
-        )?;
+        let title = format!(
+            "Order spectrum ({}{}, {}, band {:.0}-{:.0} Hz)",
+            self.label,
+            source.map_or(String::new(), |s| format!(", {} speed", s.name())),
+            a.signal.method.name(),
+            a.signal.band_hz.0,
+            a.signal.band_hz.1
+        );
+        let spectrum = spectrum_png(a, self.orders, &title)?;
         // The verdict is not in the caption: the chart is drawn before a
         // healthy control's level gate is applied (the page states it).
         Ok(Chart {

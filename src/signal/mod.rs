@@ -25,7 +25,6 @@ mod options;
 pub mod order_spectrum;
 mod overlap_save;
 mod pipeline;
-pub mod plot;
 
 pub use angle_time::OrderFrequencyMap;
 pub use error::AnalysisError;

@@ -3,6 +3,10 @@
 //! ([`crate::diagnosis`]). Neither of those two knows the other's results;
 //! this is where they meet.
 
+mod chart;
+
+pub use chart::spectrum_png;
+
 use crate::bearing::{CharacteristicOrders, Family};
 use crate::diagnosis::{diagnose, find_harmonics, Diagnosis, DiagnosisOptions, FaultFinding};
 use crate::signal::{order_analysis, AnalysisError, OrderAnalysis, SpectrumOptions};
