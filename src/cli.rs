@@ -88,7 +88,8 @@ pub struct TrackerArgs {
     #[arg(long, default_value_t = 6000.0)]
     pub max_rpm: f64,
     /// Largest shaft acceleration to follow, rpm/s.
-    #[arg(long = "max-accel", default_value_t = 1000.0)]
+    // Eq. 25's sine stage reaches 1257 rpm/s: the default follows it.
+    #[arg(long = "max-accel", default_value_t = 2000.0)]
     pub max_accel_rpm_per_s: f64,
     /// The fault the record is known to carry (a seeded-fault rig): the comb
     /// then scores only that family and the shaft lines. Needed when the

@@ -66,7 +66,7 @@ fn speed_above_the_range_is_flagged() {
     );
     assert!(t.confident_fraction() <= OUT_OF_RANGE_MAX_CONFIDENT);
     assert!(
-        t.warnings.iter().any(|w| w.contains("--max-rpm")),
+        t.warnings.iter().any(|w| w.contains("`max_rpm`")),
         "{:?}",
         t.warnings
     );
@@ -89,7 +89,7 @@ fn speed_below_the_range_is_flagged() {
     );
     assert!(t.confident_fraction() <= OUT_OF_RANGE_MAX_CONFIDENT);
     assert!(
-        t.warnings.iter().any(|w| w.contains("--min-rpm")),
+        t.warnings.iter().any(|w| w.contains("`min_rpm`")),
         "{:?}",
         t.warnings
     );

@@ -1,4 +1,4 @@
-//! Acceptance of the tacholess tracker on synthetic records with known speed
+//! The tacholess tracker on synthetic records with known speed
 //! (run-up, run-down, sinusoidal oscillation, the paper's Sec. 4.2
 //! rise–hold–fall quartic; outer, inner and roller faults; 0 dB SNR; 1 %
 //! slip).

@@ -86,7 +86,13 @@ fn speed(
         orders,
         &super::speed::tracker_options(&args.tracker),
     )?;
-    let estimate = estimate.require_confident()?;
+    // The library names the options; the command line names its flags.
+    let estimate = estimate.require_confident().map_err(|e| {
+        axlebox::Error::Usage(format!(
+            "{e}; check --min-rpm/--max-rpm, or give the speed instead \
+             (--speed-rpm, --speed-poly or --speed-csv)"
+        ))
+    })?;
     Ok(Speed {
         profile: estimate.to_profile(),
         source: "estimated",
@@ -171,7 +177,10 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
     let orders = bearing.geometry.orders();
     let speed = speed(args, &rec, &orders)?;
     for w in &speed.warnings {
-        eprintln!("axlebox analyze: warning: speed estimate: {w}");
+        eprintln!(
+            "axlebox analyze: warning: speed estimate: {}",
+            super::speed::flag_words(w)
+        );
     }
     let mut opts = AnalysisOptions {
         method: match args.method {

@@ -63,10 +63,10 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
     }
 
     for w in &est.warnings {
-        eprintln!("axlebox speed: warning: {w}");
+        eprintln!("axlebox speed: warning: {}", flag_words(w));
     }
     println!(
-        "{}: {} rows ({:.0} rows/s), {:.1} % confident, envelope band {:.0}–{:.0} Hz, strongest family {:?}",
+        "{}: {} rows ({:.0} rows/s), {:.1} % confident, envelope band {:.0}–{:.0} Hz, strongest family {}",
         args.out.display(),
         est.time_s.len(),
         opts.output_rate_hz,
@@ -316,4 +316,19 @@ pub(super) fn tracker_options(args: &TrackerArgs) -> TrackerOptions {
         }),
         ..TrackerOptions::default()
     }
+}
+
+/// A tracker message in the command line's words: the options it names
+/// become the flags that set them.
+pub(super) fn flag_words(message: &str) -> String {
+    [
+        ("`min_rpm`", "--min-rpm"),
+        ("`max_rpm`", "--max-rpm"),
+        ("`max_accel_rpm_per_s`", "--max-accel"),
+        ("`known_fault`", "--known-fault"),
+    ]
+    .iter()
+    .fold(message.to_string(), |m, (field, flag)| {
+        m.replace(field, flag)
+    })
 }

@@ -37,6 +37,8 @@
 
 use crate::bearing::CharacteristicOrders;
 
+pub use super::family::Family;
+pub(crate) use super::family::{max_order, Sidebands, Source};
 use super::tfr::Tfr;
 
 /// Harmonics of each fault order in the comb: three cover most of the
@@ -46,10 +48,6 @@ pub(crate) const FAULT_HARMONICS: usize = 3;
 /// Harmonics of the shaft order in the raw low band and in the envelope
 /// (1×, 2×, 3×): unbalance, misalignment, looseness, load-zone modulation.
 pub(crate) const SHAFT_HARMONICS: usize = 3;
-/// Lookups per family and candidate: its harmonics and the half orders
-/// between them; then, for a family with sidebands, each harmonic's lower
-/// and upper one.
-const LOOKUPS_PER_FAMILY: usize = 2 * FAULT_HARMONICS;
 /// Weight of a harmonic's sideband pair in its family's score: half, as for
 /// the half orders, since a pair is two more noisy reads; the pairs count in
 /// full where they vouch for the envelope's shaft lines.
@@ -68,100 +66,6 @@ const HALF_ORDER_WEIGHT: f32 = 0.5;
 const MIN_LINE_BIN: f64 = 8.0;
 // `family_evidence` reads every family in chunks of one size.
 const _: () = assert!(SHAFT_HARMONICS == FAULT_HARMONICS);
-
-/// Which signal a line is read from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Source {
-    /// Low-passed raw vibration.
-    Raw,
-    /// Squared envelope of the resonance band.
-    Envelope,
-}
-
-/// A fault (or shaft) family of lines.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Family {
-    /// Shaft harmonics of the raw signal.
-    Shaft,
-    /// Shaft harmonics of the squared envelope.
-    ShaftEnvelope,
-    /// Outer-race ball pass, BPFO.
-    Outer,
-    /// Inner-race ball pass, BPFI.
-    Inner,
-    /// Roller defect striking both races, 2 × BSF.
-    RollerBothRaces,
-    /// Roller spin order BSF itself (the paper's literal roller rule).
-    RollerSpin,
-}
-
-impl Family {
-    /// The family's fundamental order.
-    pub(crate) fn order(self, o: &CharacteristicOrders) -> f64 {
-        match self {
-            Family::Shaft | Family::ShaftEnvelope => 1.0,
-            Family::Outer => o.bpfo,
-            Family::Inner => o.bpfi,
-            Family::RollerBothRaces => 2.0 * o.bsf,
-            Family::RollerSpin => o.bsf,
-        }
-    }
-
-    /// Every family, shaft families first (the comb's line order).
-    pub(crate) const ALL: [Family; 6] = [
-        Family::Shaft,
-        Family::ShaftEnvelope,
-        Family::Outer,
-        Family::Inner,
-        Family::RollerBothRaces,
-        Family::RollerSpin,
-    ];
-
-    /// Where the family's lines are read.
-    pub(crate) fn source(self) -> Source {
-        match self {
-            Family::Shaft => Source::Raw,
-            _ => Source::Envelope,
-        }
-    }
-
-    /// Spacing of the family's sidebands, orders, where its lines carry
-    /// them: an inner-race fault turns with the shaft and passes through
-    /// the load zone once per revolution, so each BPFI harmonic is flanked
-    /// at ±1×.
-    pub(crate) fn sideband_order(self) -> Option<f64> {
-        match self {
-            Family::Inner => Some(1.0),
-            _ => None,
-        }
-    }
-
-    /// Lookups of the family per candidate speed.
-    fn lookups(self) -> usize {
-        match self.sideband_order() {
-            Some(_) => 2 * LOOKUPS_PER_FAMILY,
-            None => LOOKUPS_PER_FAMILY,
-        }
-    }
-
-    /// Number of harmonics in the comb.
-    pub(crate) fn harmonics(self) -> usize {
-        match self {
-            Family::Shaft | Family::ShaftEnvelope => SHAFT_HARMONICS,
-            _ => FAULT_HARMONICS,
-        }
-    }
-}
-
-/// Highest order read from `source`.
-pub(crate) fn max_order(orders: &CharacteristicOrders, source: Source) -> f64 {
-    Family::ALL
-        .into_iter()
-        .filter(|f| f.source() == source)
-        .map(|f| f.order(orders) * f.harmonics() as f64)
-        .fold(0.0, f64::max)
-}
 
 /// Log-spaced candidate speeds, rpm.
 #[derive(Debug, Clone)]
@@ -182,6 +86,23 @@ impl SpeedGrid {
             speed_rpm,
             log_step,
         }
+    }
+
+    /// Speed at grid index `j` refined by a parabola through the z-scores
+    /// `row` of its neighbours (in log speed), kept inside `core` (first
+    /// and last index).
+    pub(crate) fn sub_bin(&self, row: &[f32], j: usize, core: (usize, usize)) -> f64 {
+        let s = self.speed_rpm[j];
+        if j <= core.0 || j >= core.1 {
+            return s;
+        }
+        let (a, b, c) = (row[j - 1] as f64, row[j] as f64, row[j + 1] as f64);
+        let denom = a - 2.0 * b + c;
+        if denom >= 0.0 {
+            return s; // not a local maximum
+        }
+        let delta = (0.5 * (a - c) / denom).clamp(-0.5, 0.5);
+        s * (delta * self.log_step).exp()
     }
 
     /// Index of the grid point nearest `rpm` (clamped).
@@ -208,6 +129,10 @@ pub(crate) struct Comb {
     /// The families in each speed's lookups: both shaft families, then the
     /// fault families the comb may choose from.
     families: Vec<Family>,
+    /// Lookups of each family, in `families` order.
+    spans_len: Vec<usize>,
+    /// Whether the one fault family is known.
+    known: bool,
 }
 
 /// For each candidate speed, which TFR (by index into the caller's list) of
@@ -215,32 +140,44 @@ pub(crate) struct Comb {
 pub(crate) struct TfrChoice<'a> {
     /// TFR of the raw low band, per speed index.
     pub raw: &'a [usize],
-    /// TFR of the squared envelope, per speed index.
+    /// TFR of the squared envelope for the fault lines, per speed index.
     pub envelope: &'a [usize],
+    /// TFR of the squared envelope for its shaft lines, per speed index:
+    /// a longer window than the fault lines', as a line of low order
+    /// smears little in it (see `first_pass`) and needs more revolutions
+    /// to clear the window's DC lobe.
+    pub envelope_shaft: &'a [usize],
 }
 
 impl Comb {
     /// `known_fault`: the one fault family the record is known to carry, or
-    /// `None` to let every frame and candidate take the best of all four.
+    /// `None` to let every frame and candidate take the best of all four;
+    /// `sidebands`: which sidebands the fault families read.
     pub(crate) fn new(
         orders: &CharacteristicOrders,
         grid: &SpeedGrid,
         tfrs: &[Tfr],
         choice: &TfrChoice,
         known_fault: Option<Family>,
+        sidebands: Sidebands,
     ) -> Self {
         let families: Vec<Family> = match known_fault {
             Some(f) => vec![Family::Shaft, Family::ShaftEnvelope, f],
             None => Family::ALL.to_vec(),
         };
-        let per_speed = families.iter().map(|f| f.lookups()).sum();
+        let spans_len: Vec<usize> = families
+            .iter()
+            .map(|f| f.lookups(orders, sidebands))
+            .collect();
+        let per_speed = spans_len.iter().sum();
         let mut lookups = Vec::with_capacity(grid.speed_rpm.len() * per_speed);
         for (j, &rpm) in grid.speed_rpm.iter().enumerate() {
             let shaft_hz = rpm / 60.0;
             for fam in &families {
-                let t = match fam.source() {
-                    Source::Raw => choice.raw[j],
-                    Source::Envelope => choice.envelope[j],
+                let t = match (fam, fam.source()) {
+                    (_, Source::Raw) => choice.raw[j],
+                    (Family::ShaftEnvelope, _) => choice.envelope_shaft[j],
+                    _ => choice.envelope[j],
                 };
                 let tfr = &tfrs[t];
                 // Harmonics h = 1, 2, 3, then the half orders h − ½ between
@@ -249,12 +186,15 @@ impl Comb {
                     .map(|h| h as f64)
                     .chain((1..=FAULT_HARMONICS).map(|h| h as f64 - 0.5));
                 let base = fam.order(orders);
-                let sidebands = fam.sideband_order().into_iter().flat_map(|d| {
-                    (1..=FAULT_HARMONICS).flat_map(move |h| {
-                        let h = h as f64 * base;
-                        [h - d, h + d]
-                    })
-                });
+                let sidebands = fam
+                    .sideband_order(orders, sidebands)
+                    .into_iter()
+                    .flat_map(|d| {
+                        (1..=FAULT_HARMONICS).flat_map(move |h| {
+                            let h = h as f64 * base;
+                            [h - d, h + d]
+                        })
+                    });
                 for order in multiples.map(|m| base * m).chain(sidebands) {
                     let pos = order * shaft_hz / tfr.df_hz;
                     // A line must complete a few cycles in the window to be
@@ -273,6 +213,8 @@ impl Comb {
             lookups,
             per_speed,
             families,
+            spans_len,
+            known: known_fault.is_some(),
         }
     }
 
@@ -286,11 +228,15 @@ impl Comb {
         &'a self,
         row: &'a [Option<Lookup>],
     ) -> impl Iterator<Item = (Family, &'a [Option<Lookup>])> {
-        self.families.iter().scan(0usize, move |at, &f| {
-            let span = &row[*at..*at + f.lookups()];
-            *at += f.lookups();
-            Some((f, span))
-        })
+        let mut at = 0usize;
+        self.families
+            .iter()
+            .zip(&self.spans_len)
+            .map(move |(&f, &len)| {
+                let span = &row[at..at + len];
+                at += len;
+                (f, span)
+            })
     }
 
     /// Likelihood of every candidate speed in `frame`, into `out`.
@@ -326,13 +272,32 @@ impl Comb {
                 .iter()
                 .map(read)
                 .sum::<f32>();
-            let best = fams
-                .map(|f| {
+            let best = self
+                .families
+                .iter()
+                .skip(2)
+                .zip(fams)
+                .map(|(family, f)| {
                     let (own, pairs) = score(f);
-                    own + envelope_shaft_credit(env, raw, pairs)
+                    let vouching = if family.sidebands_are_shaft() {
+                        pairs
+                    } else {
+                        0.0
+                    };
+                    let shaft = raw + envelope_shaft_credit(env, raw, vouching);
+                    // With the family known, the shaft lines corroborate
+                    // its comb and never outweigh it: a strong 1×, 2× at a
+                    // speed where the fault comb is weak (a sub-multiple of
+                    // the true speed) would otherwise outscore the speed
+                    // where the fault lines stand.
+                    if self.known {
+                        own + shaft.min(own.max(0.0))
+                    } else {
+                        own + shaft
+                    }
                 })
                 .fold(f32::NEG_INFINITY, f32::max);
-            *o = raw + best;
+            *o = best;
         }
     }
 

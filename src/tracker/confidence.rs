@@ -23,6 +23,12 @@ pub(crate) const Z_NOISE: f64 = 4.0;
 /// Ridge z-score at which confidence reaches one: a comb of several lines
 /// clearly above the floor (tracked records' median is 6–9).
 pub(crate) const Z_SURE: f64 = 6.0;
+/// Ridge z-score at which a frame is confident (confidence reaches
+/// [`super::CONFIDENT`]): the frames that vouch for the speed where the
+/// estimate is resampled, where jumps are located and where the record
+/// has an estimate at all. Noise reaches it in about 1 % of frames (its
+/// 90th percentile is 3.7–4.0 in `tracker_noise.rs`).
+pub(crate) const Z_EVIDENT: f64 = Z_NOISE + super::CONFIDENT * (Z_SURE - Z_NOISE);
 /// MAD → standard deviation for Gaussian data.
 const MAD_TO_SIGMA: f64 = 1.4826;
 
@@ -52,35 +58,50 @@ pub(crate) fn confidence_of(z: f64) -> f64 {
 
 /// Range verdict of one frame, from the in-range ridge and the ridge over
 /// the whole guarded grid.
+#[derive(Debug, Clone, Copy)]
 pub(crate) struct RangeCheck {
     /// Index of the first and last in-range grid point.
     pub core: (usize, usize),
 }
 
 impl RangeCheck {
+    /// Out of range, when the free ridge (`free`, the best path over the
+    /// whole guarded grid) leaves the range with evidence above noise and
+    /// above the in-range ridge's (`ridge`) in this frame's z-scores `row`:
+    /// the in-range ridge then follows a sub- or super-harmonic.
+    pub(crate) fn outside(&self, row: &[f32], ridge: usize, free: usize) -> Option<RowFlag> {
+        let (lo, hi) = self.core;
+        let outside_wins = row[free] > row[ridge] && row[free] as f64 > Z_NOISE;
+        if free < lo && outside_wins {
+            Some(RowFlag::BelowRange)
+        } else if free > hi && outside_wins {
+            Some(RowFlag::AboveRange)
+        } else {
+            None
+        }
+    }
+
+    /// For a ridge without enough evidence: hugging an end of the range
+    /// means the shaft is beyond it (or at rest).
+    pub(crate) fn at_end(&self, ridge: usize) -> Option<RowFlag> {
+        let (lo, hi) = self.core;
+        if ridge <= lo + 1 {
+            Some(RowFlag::BelowRange)
+        } else if ridge + 1 >= hi {
+            Some(RowFlag::AboveRange)
+        } else {
+            None
+        }
+    }
+
     /// Flag for a frame whose z-scores over the guarded grid are `row`, whose
     /// in-range ridge sits at grid index `ridge` with confidence `conf`, and
     /// whose unconstrained ridge sits at `free`.
     pub(crate) fn flag(&self, row: &[f32], ridge: usize, free: usize, conf: f64) -> RowFlag {
-        let (lo, hi) = self.core;
-        // The free ridge is the best path overall; where it leaves the range
-        // with evidence above noise and above the in-range ridge's, the
-        // in-range ridge is following a sub- or super-harmonic.
-        let outside_wins = row[free] > row[ridge] && row[free] as f64 > Z_NOISE;
-        if free < lo && outside_wins {
-            RowFlag::BelowRange
-        } else if free > hi && outside_wins {
-            RowFlag::AboveRange
+        if let Some(f) = self.outside(row, ridge, free) {
+            f
         } else if conf < super::CONFIDENT {
-            // A ridge hugging an end of the range with no evidence means the
-            // shaft is beyond it (or at rest).
-            if ridge <= lo + 1 {
-                RowFlag::BelowRange
-            } else if ridge + 1 >= hi {
-                RowFlag::AboveRange
-            } else {
-                RowFlag::LowConfidence
-            }
+            self.at_end(ridge).unwrap_or(RowFlag::LowConfidence)
         } else {
             RowFlag::Confident
         }
@@ -110,7 +131,7 @@ pub(crate) fn track_warnings(track: &SpeedTrack, opts: &TrackerOptions) -> Vec<S
     let below = share(RowFlag::BelowRange);
     if below > 0.0 {
         out.push(format!(
-            "{:.0} % of the record looks slower than --min-rpm {} (or at rest)",
+            "{:.0} % of the record looks slower than the lowest speed looked for (`min_rpm` = {} rpm), or at rest",
             100.0 * below,
             opts.min_rpm
         ));
@@ -118,7 +139,7 @@ pub(crate) fn track_warnings(track: &SpeedTrack, opts: &TrackerOptions) -> Vec<S
     let above = share(RowFlag::AboveRange);
     if above > 0.0 {
         out.push(format!(
-            "{:.0} % of the record looks faster than --max-rpm {}",
+            "{:.0} % of the record looks faster than the highest speed looked for (`max_rpm` = {} rpm)",
             100.0 * above,
             opts.max_rpm
         ));

@@ -17,7 +17,7 @@ pub enum TrackerError {
     #[error("speed tracker: every sample is {value}; a constant record holds no vibration to track (is the channel connected?)")]
     Constant { value: f64 },
     /// No row of an estimate is confident, so the curve is not a speed.
-    #[error("speed tracker: none of the estimate's {rows} rows is confident: no speed ridge stands above the noise (pure noise, no rotating machine, or a speed outside --min-rpm..--max-rpm); give the speed instead (--speed-rpm, --speed-poly or --speed-csv)")]
+    #[error("speed tracker: none of the estimate's {rows} rows is confident: no speed ridge stands above the noise (pure noise, no rotating machine, or a speed outside `min_rpm`..`max_rpm`)")]
     NotConfident { rows: usize },
     /// Too few confident points for the requested polynomial fit.
     #[error(

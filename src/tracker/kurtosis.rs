@@ -152,8 +152,14 @@ mod tests {
         let band = kurtosis_band(&x, fs, 2000.0, 500.0);
         assert!(
             band.lo_hz < f_res && band.hi_hz > f_res,
-            "band {band:?} misses the resonance"
+            "band {:.0}–{:.0} Hz misses the {f_res} Hz resonance",
+            band.lo_hz,
+            band.hi_hz
         );
-        assert!(band.kurtosis > 1.0, "impacts are impulsive: {band:?}");
+        assert!(
+            band.kurtosis > 1.0,
+            "impacts are impulsive: kurtosis {}",
+            band.kurtosis
+        );
     }
 }

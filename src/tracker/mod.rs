@@ -28,19 +28,29 @@
 //!   (2013) 96–102.
 
 mod adaptive;
+mod angle;
 mod comb;
 mod confidence;
 mod error;
+mod family;
+mod first_pass;
 pub mod fit;
+mod iterate;
+mod jump;
 mod kurtosis;
+mod order_domain;
 mod pipeline;
 pub mod plot;
 mod refine;
 mod ridge;
+mod rows;
 mod scale;
+pub mod score;
+mod signals;
 mod spectrum;
 pub mod tacho;
 mod tfr;
+mod validate;
 
 pub use comb::Family;
 pub use error::TrackerError;
@@ -101,9 +111,12 @@ impl Default for TrackerOptions {
         Self {
             min_rpm: 60.0,
             max_rpm: 6000.0,
-            // A lab motor spins up by ~1000 rpm/s at most; a train wheelset
-            // (0.46 m radius at 1 m/s²) by ~20 rpm/s.
-            max_accel_rpm_per_s: 1000.0,
+            // Eq. 25's sine stage reaches 400π ≈ 1257 rpm/s; a lab motor
+            // spins up by ~1000 rpm/s, a train wheelset (0.46 m radius at
+            // 1 m/s²) by ~20 rpm/s. The bound only limits how far the ridge
+            // may move per frame; the order-domain passes, which see the
+            // lines stationary, decide where it lies.
+            max_accel_rpm_per_s: 2000.0,
             fit_degree: None,
             // 6 revolutions resolve 1/6 order: the cage sidebands (±0.4
             // order) of a roller line and the shaft sidebands (±1) of an
@@ -133,6 +146,22 @@ pub enum RowFlag {
     BelowRange,
     /// The evidence points above `max_rpm`.
     AboveRange,
+    /// No estimate: the shaft turns too slowly (or not at all) for the
+    /// record to hold the revolutions a window needs, or no line stands
+    /// above the noise there; the row's speed is NaN.
+    NoEstimate,
+}
+
+/// A discontinuity of the shaft speed (a speed step, a wheel slip) found by
+/// the ridge and located between two rows.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Jump {
+    /// When the speed jumps, s.
+    pub time_s: f64,
+    /// Speed just before, rpm.
+    pub before_rpm: f64,
+    /// Speed just after, rpm.
+    pub after_rpm: f64,
 }
 
 /// What the tracker found, besides the speed.
@@ -173,6 +202,8 @@ pub struct SpeedTrack {
     pub confidence: Vec<f64>,
     /// Per-row flag.
     pub flags: Vec<RowFlag>,
+    /// Speed jumps, in time order.
+    pub jumps: Vec<Jump>,
     /// Polynomial fit to the confident rows, when asked for.
     pub fit: Option<PolyFit>,
     /// Human-readable warnings (noise only, speed out of range, …).
@@ -250,6 +281,7 @@ mod tests {
             speed_rpm: vec![1500.0; n],
             confidence: vec![0.0; n],
             flags,
+            jumps: Vec::new(),
             fit: None,
             warnings: Vec::new(),
             diagnostics: TrackDiagnostics {

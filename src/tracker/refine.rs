@@ -9,6 +9,9 @@
 //! so the true speed is the estimate times o_inst / o. Lines are combined
 //! with inverse-variance weights (o² · SNR), and the whole is done twice.
 //!
+//! Each stretch between jumps (and between rows without an estimate) is
+//! refined on its own: a band-pass across a jump would mix the two speeds.
+//!
 //! # References
 //! - J. Urbanek, T. Barszcz, J. Antoni, *A two-step procedure for estimation
 //!   of instantaneous rotational speed with large fluctuations*, MSSP 38
@@ -22,6 +25,7 @@ use rustfft::FftPlanner;
 use crate::bearing::CharacteristicOrders;
 use crate::speed::Tabulated;
 
+use super::angle::to_angle;
 use super::comb::{Family, FAULT_HARMONICS};
 use super::spectrum::Spectrum;
 
@@ -40,8 +44,8 @@ const NOISE_REACH_ORDERS: f64 = 1.5;
 const LINE_SAMPLES_PER_REV: f64 = 4.0;
 /// Angle-domain samples per revolution per order of the highest line.
 const ANGLE_OVERSAMPLING: f64 = 4.0;
-/// Time-domain oversampling of a signal before linear interpolation onto
-/// the angle grid: 8× its highest frequency keeps the interpolation error of
+/// Time-domain oversampling of a signal before it is resampled onto the
+/// angle grid: 8× its highest frequency keeps the interpolation error of
 /// the lines below 1 %.
 const TIME_OVERSAMPLING: f64 = 8.0;
 /// Refinement passes: the second starts from a ridge already within a
@@ -52,11 +56,32 @@ const MIN_WEIGHT: f64 = 4.0;
 /// Shaft harmonics used, in the raw signal and in the envelope (1×, 2×).
 const SHAFT_LINES: usize = 2;
 /// Largest fault-order slip accepted, fraction: rolling bearings slip 1–2 %
-/// (Randall & Antoni, MSSP 25 (2011) 485–520, Sec. 2.1), rarely more.
+/// (Randall & Antoni, MSSP 25 (2011) 485–520, Sec. 2.1), rarely more; a
+/// larger measured ratio is taken for what it is, not a slip.
 const MAX_SLIP: f64 = 0.05;
-/// Mean per-row weight (o²·SNR, shaft and fault lines both seen) needed to
-/// measure the slip; below it the kinematic orders are taken as exact.
-const MIN_CALIBRATION_WEIGHT: f64 = 1.0;
+/// Summed SNR (line power over noise, less one) of the shaft lines in a
+/// row for it to measure the slip. Noise alone gives each line e⁻¹ ≈ 0.37
+/// on average and exceeds 3 in 2 % of rows; a row counts when the shaft
+/// lines together stand this far above it.
+const MIN_SHAFT_SNR: f64 = 3.0;
+/// Share of the trusted rows that must measure the slip for it to be
+/// divided out; with fewer the kinematic orders are taken as exact. Half:
+/// a record whose shaft lines are real shows them through most of it
+/// (the consistent model's inner race: 79 % of rows), while records
+/// without shaft lines reach the SNR by chance or through a passing
+/// resonance in 20–40 % of rows, with ratios scattered over ±9 % that
+/// averaged to a false slip of 1–3 %.
+const MIN_CALIBRATION_SHARE: f64 = 0.5;
+/// Largest relative correction a pass applies to a row; a larger one keeps
+/// the row's estimate. The order-domain ridge is interpolated to a fraction
+/// of its 0.4 % grid step; a demodulated phase that moves it by more than
+/// 1 % (2.5 grid steps) has slipped a cycle or caught a neighbouring line
+/// (a cage sideband, 0.42 order from a roller's 5.73, leaks into its band
+/// on Eq. 25's sine stage), and is no refinement. Measured on the Eq. 25
+/// records and the 60 s quartic cases (docs/validation_speed.md).
+const MAX_CORRECTION: f64 = 0.01;
+/// Rows fewer than this make no stretch worth refining.
+const MIN_ROWS: usize = 4;
 
 /// What [`refine`] works on.
 pub(crate) struct RefineInput<'a> {
@@ -67,11 +92,14 @@ pub(crate) struct RefineInput<'a> {
     pub orders: &'a CharacteristicOrders,
     /// Fault family whose lines are demodulated (with the shaft lines).
     pub dominant: Family,
-    /// Output rows: times, s, and the ridge's speed there, rpm.
+    /// Output rows: times, s, and the ridge's speed there, rpm (NaN where
+    /// there is no estimate).
     pub time_s: &'a [f64],
     pub coarse_rpm: &'a [f64],
     /// Rows whose ridge is trusted (the others keep the ridge value).
     pub trusted: &'a [bool],
+    /// Row indices at which a new stretch starts (a jump).
+    pub breaks: &'a [usize],
     pub duration_s: f64,
 }
 
@@ -94,11 +122,13 @@ struct Channel {
     lines: Vec<(f64, bool)>,
 }
 
-/// Per-row speed ratio (true / current) and its weight, of one line group.
+/// Per-row speed ratio (true / current), its weight and the summed SNR,
+/// of one line group.
 #[derive(Clone)]
 struct Votes {
     num: Vec<f64>,
     den: Vec<f64>,
+    snr: Vec<f64>,
 }
 
 impl Votes {
@@ -106,6 +136,7 @@ impl Votes {
         Self {
             num: vec![0.0; n],
             den: vec![0.0; n],
+            snr: vec![0.0; n],
         }
     }
 
@@ -118,7 +149,14 @@ impl Votes {
 pub(crate) fn refine(input: &RefineInput) -> Refined {
     let mut rp = RealFftPlanner::<f64>::new();
     let mut cp = FftPlanner::<f64>::new();
-    let top_hz = 1.1 * input.coarse_rpm.iter().copied().fold(0.0, f64::max) / 60.0;
+    let top_hz = 1.1
+        * input
+            .coarse_rpm
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max)
+        / 60.0;
     let fault = input.dominant.order(input.orders);
     let shaft: Vec<(f64, bool)> = (1..=SHAFT_LINES).map(|h| (h as f64, true)).collect();
     let mut env_lines: Vec<(f64, bool)> = (1..=FAULT_HARMONICS)
@@ -128,7 +166,7 @@ pub(crate) fn refine(input: &RefineInput) -> Refined {
     let mut channels = Vec::new();
     for (spec, lines) in [(input.envelope, env_lines), (input.raw, shaft)] {
         let max_order = lines.iter().map(|l| l.0).fold(0.0, f64::max) + 1.0;
-        let cut = max_order * top_hz;
+        let cut = (max_order * top_hz).max(1.0);
         let (x, rate_hz) = spec.lowpass(cut, 0.1 * cut, TIME_OVERSAMPLING * cut, &mut rp);
         let n = ((input.duration_s * rate_hz).round() as usize).min(x.len());
         channels.push(Channel {
@@ -138,72 +176,64 @@ pub(crate) fn refine(input: &RefineInput) -> Refined {
         });
     }
     let rows = input.time_s.len();
+    let stretches = stretches(input.coarse_rpm, input.breaks);
     let mut used = Vec::new();
     let mut est = input.coarse_rpm.to_vec();
     let mut fault_order_ratio = 1.0;
     for _ in 0..PASSES {
-        let Ok(profile) = Tabulated::new(input.time_s.to_vec(), est.clone()) else {
-            break;
-        };
-        let row_rev: Vec<f64> = input
-            .time_s
-            .iter()
-            .map(|&t| profile.eval(t).2 / 60.0)
-            .collect();
         let mut shaft_votes = Votes::new(rows);
-        let mut fault_votes: Vec<Votes> = Vec::new();
+        let mut fault_votes = Votes::new(rows);
         used.clear();
-        for ch in &channels {
-            let max_order = ch.lines.iter().map(|l| l.0).fold(0.0, f64::max) + 1.0;
-            let spr = (ANGLE_OVERSAMPLING * max_order).ceil();
-            let y = resample_to_angle(&ch.x, ch.rate_hz, &profile, spr);
-            if y.len() < 16 {
-                continue;
-            }
-            let spec = Spectrum::of(&y, spr, &mut rp);
-            for &(o, is_shaft) in &ch.lines {
-                if o + BAND_HALF_WIDTH_ORDERS >= 0.5 * spr {
-                    continue;
+        for &(a, b) in &stretches {
+            let ctx = Stretch {
+                time_s: &input.time_s[a..b],
+                rpm: &est[a..b],
+                first: a,
+            };
+            for ch in &channels {
+                for o in ctx.demodulate(ch, &mut shaft_votes, &mut fault_votes, &mut rp, &mut cp) {
+                    if !used.contains(&o) {
+                        used.push(o);
+                    }
                 }
-                let votes = if is_shaft {
-                    &mut shaft_votes
-                } else {
-                    fault_votes.push(Votes::new(rows));
-                    fault_votes.last_mut().expect("just pushed")
-                };
-                demodulate(&spec, o, &row_rev, votes, &mut cp);
-                used.push(o);
             }
         }
         // Real bearings slip: fault lines sit 0.5–2 % below their kinematic
         // orders, shaft lines never do. Where both are seen, the fault
         // lines' ratio to the shaft lines measures the slip; the fault lines
         // then add their precision without their bias.
-        let mut fault_all = Votes::new(rows);
-        for v in &fault_votes {
-            for i in 0..rows {
-                fault_all.num[i] += v.num[i];
-                fault_all.den[i] += v.den[i];
-            }
-        }
-        let (mut c_num, mut c_den) = (0.0, 0.0);
+        let (mut c_num, mut c_den, mut c_rows, mut n_trusted) = (0.0, 0.0, 0usize, 0usize);
         for i in 0..rows {
-            let w = fault_all.den[i].min(shaft_votes.den[i]);
-            if input.trusted[i] && w > 0.0 {
-                c_num += w * fault_all.ratio(i) / shaft_votes.ratio(i);
+            if !input.trusted[i] {
+                continue;
+            }
+            n_trusted += 1;
+            let w = fault_votes.den[i].min(shaft_votes.den[i]);
+            if shaft_votes.snr[i] >= MIN_SHAFT_SNR && w > 0.0 {
+                c_num += w * fault_votes.ratio(i) / shaft_votes.ratio(i);
                 c_den += w;
+                c_rows += 1;
             }
         }
-        fault_order_ratio = if c_den >= MIN_CALIBRATION_WEIGHT * rows as f64 {
-            (c_num / c_den).clamp(1.0 - MAX_SLIP, 1.0 + MAX_SLIP)
+        // A ratio beyond any slip is not one (a roller's lines among its
+        // cage sidebands read against the shaft's): the kinematic orders
+        // stand.
+        let measured = c_num / c_den;
+        fault_order_ratio = if c_rows as f64 >= MIN_CALIBRATION_SHARE * n_trusted as f64
+            && c_den > 0.0
+            && (measured - 1.0).abs() <= MAX_SLIP
+        {
+            measured
         } else {
             1.0
         };
         for (i, e) in est.iter_mut().enumerate() {
-            let den = shaft_votes.den[i] + fault_all.den[i];
-            if input.trusted[i] && den >= MIN_WEIGHT {
-                let num = shaft_votes.num[i] + fault_all.num[i] / fault_order_ratio;
-                *e *= num / den;
+            let den = shaft_votes.den[i] + fault_votes.den[i];
+            if input.trusted[i] && e.is_finite() && den >= MIN_WEIGHT {
+                let num = shaft_votes.num[i] + fault_votes.num[i] / fault_order_ratio;
+                if (num / den - 1.0).abs() <= MAX_CORRECTION {
+                    *e *= num / den;
+                }
             }
         }
     }
@@ -214,12 +244,96 @@ pub(crate) fn refine(input: &RefineInput) -> Refined {
     }
 }
 
-/// Demodulates the line at order `o` and adds, at every row, its weight
-/// o²·SNR into `votes.den` and weight × (o_inst / o) into `votes.num`.
+/// Row ranges `[a, b)` of consecutive finite speeds, split at `breaks`.
+fn stretches(rpm: &[f64], breaks: &[usize]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut start: Option<usize> = None;
+    for i in 0..=rpm.len() {
+        let cut = i == rpm.len() || !rpm[i].is_finite() || breaks.contains(&i);
+        if cut {
+            if let Some(a) = start.take() {
+                if i - a >= MIN_ROWS {
+                    out.push((a, i));
+                }
+            }
+        }
+        if i < rpm.len() && rpm[i].is_finite() && start.is_none() {
+            start = Some(i);
+        }
+    }
+    out
+}
+
+/// One stretch of rows and its current estimate.
+struct Stretch<'a> {
+    time_s: &'a [f64],
+    rpm: &'a [f64],
+    /// Index of the stretch's first row in the whole track.
+    first: usize,
+}
+
+impl Stretch<'_> {
+    /// Demodulates `ch`'s lines over the stretch into the votes; returns
+    /// the orders used.
+    fn demodulate(
+        &self,
+        ch: &Channel,
+        shaft: &mut Votes,
+        fault: &mut Votes,
+        rp: &mut RealFftPlanner<f64>,
+        cp: &mut FftPlanner<f64>,
+    ) -> Vec<f64> {
+        let (t0, t1) = (self.time_s[0], self.time_s[self.time_s.len() - 1]);
+        let Ok(profile) = Tabulated::new(
+            self.time_s.iter().map(|t| t - t0).collect(),
+            self.rpm.iter().map(|v| v.max(0.0)).collect(),
+        ) else {
+            return Vec::new();
+        };
+        let n0 = (t0 * ch.rate_hz).ceil() as usize;
+        let n1 = ((t1 * ch.rate_hz).floor() as usize + 1).min(ch.x.len());
+        if n1 <= n0 + 2 {
+            return Vec::new();
+        }
+        let offset_s = n0 as f64 / ch.rate_hz - t0;
+        let rev: Vec<f64> = (0..n1 - n0)
+            .map(|k| profile.eval(offset_s + k as f64 / ch.rate_hz).2 / 60.0)
+            .collect();
+        let max_order = ch.lines.iter().map(|l| l.0).fold(0.0, f64::max) + 1.0;
+        let spr = (ANGLE_OVERSAMPLING * max_order).ceil();
+        let y = to_angle(&ch.x[n0..n1], &rev, spr);
+        if y.len() < 16 {
+            return Vec::new();
+        }
+        // Angle of each row from the stretch's first resampled sample.
+        let row_rev: Vec<f64> = self
+            .time_s
+            .iter()
+            .map(|&t| profile.eval(t - t0).2 / 60.0 - rev[0])
+            .collect();
+        let spec = Spectrum::of(&y, spr, rp);
+        let mut used = Vec::new();
+        for &(o, is_shaft) in &ch.lines {
+            if o + BAND_HALF_WIDTH_ORDERS >= 0.5 * spr {
+                continue;
+            }
+            let votes = if is_shaft { &mut *shaft } else { &mut *fault };
+            demodulate(&spec, o, &row_rev, self.first, votes, cp);
+            used.push(o);
+        }
+        used
+    }
+}
+
+/// Demodulates the line at order `o` and adds, at every row (row k of the
+/// stretch is row `first + k` of the votes), its weight o²·SNR into
+/// `votes.den`, weight × (o_inst / o) into `votes.num` and its SNR into
+/// `votes.snr`.
 fn demodulate(
     spec: &Spectrum,
     o: f64,
     row_rev: &[f64],
+    first: usize,
     votes: &mut Votes,
     cp: &mut FftPlanner<f64>,
 ) {
@@ -243,12 +357,8 @@ fn demodulate(
     if last < 2 {
         return;
     }
-    for ((&rev, n), d) in row_rev
-        .iter()
-        .zip(votes.num.iter_mut())
-        .zip(votes.den.iter_mut())
-    {
-        let u = rev * band.rate_hz;
+    for (k, &rev) in row_rev.iter().enumerate() {
+        let u = (rev * band.rate_hz).max(0.0);
         let m = (u.floor() as usize).min(last - 1);
         let prod = z[m + 1] * z[m].conj();
         // Instantaneous order: the baseband phase step per revolution plus
@@ -256,63 +366,9 @@ fn demodulate(
         let o_inst = band.shift_hz + prod.arg() / std::f64::consts::TAU * band.rate_hz;
         let snr = (prod.norm() / noise_var - 1.0).max(0.0);
         let w = o * o * snr;
-        *n += w * o_inst / o;
-        *d += w;
-    }
-}
-
-/// `x` (sampled at `rate_hz`) at `spr` uniform steps per revolution of the
-/// angle of `profile`, by linear interpolation in time.
-fn resample_to_angle(x: &[f64], rate_hz: f64, profile: &Tabulated, spr: f64) -> Vec<f64> {
-    if x.len() < 2 {
-        return Vec::new();
-    }
-    let rev: Vec<f64> = (0..x.len())
-        .map(|n| profile.eval(n as f64 / rate_hz).2 / 60.0)
-        .collect();
-    let total = rev[rev.len() - 1];
-    let m_len = (total * spr).floor() as usize;
-    let mut out = Vec::with_capacity(m_len);
-    let mut n = 0usize;
-    for m in 0..m_len {
-        let target = m as f64 / spr;
-        while n + 2 < rev.len() && rev[n + 1] < target {
-            n += 1;
-        }
-        let span = rev[n + 1] - rev[n];
-        let u = if span > 0.0 {
-            ((target - rev[n]) / span).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        out.push(x[n] + u * (x[n + 1] - x[n]));
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn angle_resampling_turns_a_chirp_into_a_pure_order() {
-        // Speed 600 → 1200 rpm over 2 s; a line at order 3 becomes a
-        // constant 3 cycles per revolution.
-        let rate = 2000.0;
-        let times: Vec<f64> = (0..=20).map(|i| i as f64 * 0.1).collect();
-        let rpm: Vec<f64> = times.iter().map(|t| 600.0 + 300.0 * t).collect();
-        let profile = Tabulated::new(times, rpm).unwrap();
-        let x: Vec<f64> = (0..4000)
-            .map(|n| {
-                let rev = profile.eval(n as f64 / rate).2 / 60.0;
-                (std::f64::consts::TAU * 3.0 * rev).cos()
-            })
-            .collect();
-        let y = resample_to_angle(&x, rate, &profile, 32.0);
-        for (m, v) in y.iter().enumerate() {
-            let want = (std::f64::consts::TAU * 3.0 * m as f64 / 32.0).cos();
-            // Linear interpolation of a tone sampled 30+ times per cycle.
-            assert!((v - want).abs() < 0.01, "m {m}: {v} vs {want}");
-        }
+        let i = first + k;
+        votes.num[i] += w * o_inst / o;
+        votes.den[i] += w;
+        votes.snr[i] += snr;
     }
 }

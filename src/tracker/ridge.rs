@@ -1,11 +1,14 @@
 //! The most likely speed path through the frames (Viterbi).
 //!
-//! Score of a path = Σ frame likelihoods − λ Σ |Δ speed|, with speed jumps
-//! between consecutive frames bounded by the physical acceleration limit:
-//! `|s_i − s_{i−1}| ≤ a_max · hop`. The linear (Laplacian) jump penalty lets
-//! the best predecessor of every candidate be found in O(1) amortised with
-//! two monotone queues (one per side), so one frame costs O(grid), not
-//! O(grid × window): that is what keeps a 60 s record under a second.
+//! Score of a path = Σ frame likelihoods − λ Σ |Δ speed|, with speed
+//! changes between consecutive frames bounded by the physical acceleration
+//! limit `|s_i − s_{i−1}| ≤ a_max · hop`, except for rare discontinuities (a
+//! speed step, a wheel slip): a transition from any speed to any other at a
+//! fixed cost. The linear (Laplacian) penalty lets the best bounded
+//! predecessor of every candidate be found in O(1) amortised with two
+//! monotone queues (one per side), and the best unbounded one is the best
+//! of the previous frame, so one frame costs O(grid), not O(grid × window):
+//! that is what keeps a 60 s record under a second.
 //!
 //! # References
 //! - A. J. Viterbi, *Error bounds for convolutional codes and an
@@ -22,6 +25,17 @@ pub(crate) struct Transition {
     pub max_step_rpm: f64,
     /// Penalty per rpm of change, likelihood units.
     pub penalty_per_rpm: f64,
+    /// Cost of a discontinuity (a change beyond `max_step_rpm`, to any
+    /// speed), likelihood units; `None` forbids them.
+    pub jump_cost: Option<f64>,
+}
+
+impl Transition {
+    /// Whether the step between two consecutive path speeds is a
+    /// discontinuity rather than a bounded change.
+    pub(crate) fn is_jump(&self, from_rpm: f64, to_rpm: f64) -> bool {
+        (to_rpm - from_rpm).abs() > self.max_step_rpm
+    }
 }
 
 /// Best path through the columns `first..first + speeds.len()` of
@@ -104,6 +118,18 @@ pub(crate) fn viterbi(
                 bp[p] = q as u32;
             }
         }
+        if let Some(cost) = rule.jump_cost {
+            let best = (0..n)
+                .max_by(|&x, &y| score[x].total_cmp(&score[y]))
+                .expect("grid is not empty");
+            let v = score[best] - cost;
+            for (nx, b) in next.iter_mut().zip(bp.iter_mut()) {
+                if v > *nx {
+                    *nx = v;
+                    *b = best as u32;
+                }
+            }
+        }
         for ((s, &nx), &r) in score.iter_mut().zip(&next).zip(row) {
             *s = nx + r as f64;
         }
@@ -136,12 +162,14 @@ mod tests {
             for p in 0..n {
                 for q in 0..n {
                     let d = (speeds[p] - speeds[q]).abs();
-                    if d <= rule.max_step_rpm {
-                        let v = score[q] - rule.penalty_per_rpm * d;
-                        if v > next[p] {
-                            next[p] = v;
-                            back[f * n + p] = q;
-                        }
+                    let v = if d <= rule.max_step_rpm {
+                        score[q] - rule.penalty_per_rpm * d
+                    } else {
+                        rule.jump_cost.map_or(f64::NEG_INFINITY, |c| score[q] - c)
+                    };
+                    if v > next[p] {
+                        next[p] = v;
+                        back[f * n + p] = q;
                     }
                 }
                 next[p] += likelihood[f * n + p] as f64;
@@ -170,14 +198,17 @@ mod tests {
         let lik: Vec<f32> = (0..frames * speeds.len())
             .map(|_| (rng.next_u32() % 1000) as f32 / 100.0)
             .collect();
-        let rule = Transition {
-            max_step_rpm: 40.0,
-            penalty_per_rpm: 0.05,
-        };
-        assert_eq!(
-            viterbi(&lik, speeds.len(), 0, &speeds, rule),
-            brute(&lik, &speeds, rule)
-        );
+        for jump_cost in [None, Some(4.0), Some(12.0)] {
+            let rule = Transition {
+                max_step_rpm: 40.0,
+                penalty_per_rpm: 0.05,
+                jump_cost,
+            };
+            assert_eq!(
+                viterbi(&lik, speeds.len(), 0, &speeds, rule),
+                brute(&lik, &speeds, rule)
+            );
+        }
     }
 
     #[test]
@@ -192,10 +223,62 @@ mod tests {
         let rule = Transition {
             max_step_rpm: 30.0,
             penalty_per_rpm: 0.01,
+            // Out to the outlier and back costs 60, more than its 50.
+            jump_cost: Some(30.0),
         };
         let path = viterbi(&lik, 200, 0, &speeds, rule);
         for (f, &j) in path.iter().enumerate() {
             assert_eq!(j, 20 + 2 * f, "frame {f}");
         }
+    }
+
+    /// A step of 400 rpm between frames 19 and 20, beyond the 30 rpm bound:
+    /// followed with a discontinuity allowed, lost without.
+    fn stepped() -> (Vec<f64>, Vec<f32>) {
+        let speeds: Vec<f64> = (0..200).map(|j| 10.0 * j as f64).collect();
+        let frames = 40;
+        let mut lik = vec![0.0f32; frames * 200];
+        for f in 0..frames {
+            let j = if f < 20 { 150 } else { 110 };
+            lik[f * 200 + j] = 5.0;
+        }
+        (speeds, lik)
+    }
+
+    #[test]
+    fn a_discontinuity_is_followed_at_its_cost() {
+        let (speeds, lik) = stepped();
+        let rule = Transition {
+            max_step_rpm: 30.0,
+            penalty_per_rpm: 0.01,
+            jump_cost: Some(10.0),
+        };
+        let path = viterbi(&lik, 200, 0, &speeds, rule);
+        for (f, &j) in path.iter().enumerate() {
+            assert_eq!(j, if f < 20 { 150 } else { 110 }, "frame {f}");
+        }
+        let jumps = path
+            .windows(2)
+            .filter(|w| rule.is_jump(speeds[w[0]], speeds[w[1]]))
+            .count();
+        assert_eq!(jumps, 1);
+    }
+
+    #[test]
+    fn without_a_discontinuity_the_step_is_smeared() {
+        let (speeds, lik) = stepped();
+        let rule = Transition {
+            max_step_rpm: 30.0,
+            penalty_per_rpm: 0.01,
+            jump_cost: None,
+        };
+        let path = viterbi(&lik, 200, 0, &speeds, rule);
+        let wrong = path
+            .iter()
+            .enumerate()
+            .filter(|&(f, &j)| j != if f < 20 { 150 } else { 110 })
+            .count();
+        // 400 rpm at ≤ 30 rpm per frame takes at least 13 frames.
+        assert!(wrong >= 6, "{wrong} frames off the step");
     }
 }

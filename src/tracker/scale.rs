@@ -180,11 +180,11 @@ pub(crate) fn flag_if_ambiguous(
         }
     }
     warnings.push(format!(
-        "the lines fit the {dominant:?} comb at the estimated speed and the {:?} comb \
+        "the lines fit the {dominant} comb at the estimated speed and the {} comb \
          at {:.3} × that speed about equally (margin {:.2} z < {MIN_SCALE_MARGIN}) and \
          no shaft line ties them to one speed (evidence {shaft_evidence:.2} < \
          {MIN_SHAFT_EVIDENCE}): the speed is ambiguous and every row is flagged; give \
-         the fault family (TrackerOptions::known_fault) to resolve it",
+         the fault family (`known_fault`) to resolve it",
         r.family, r.speed_ratio, r.margin_z
     ));
     true

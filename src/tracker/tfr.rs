@@ -69,6 +69,9 @@ pub(crate) struct FrameAnalyser {
     floor: Vec<f64>,
     clipped: Vec<f64>,
     cumsum: Vec<f64>,
+    /// Whether the floor is the moving median rather than the clipped
+    /// moving mean.
+    median_floor: bool,
 }
 
 impl FrameAnalyser {
@@ -100,7 +103,16 @@ impl FrameAnalyser {
             floor: vec![0.0; n_bins],
             clipped: vec![0.0; n_bins],
             cumsum: vec![0.0; n_bins + 1],
+            median_floor: false,
         }
+    }
+
+    /// The same analyser with the moving median as its noise floor: for
+    /// spectra dense with lines (a roller defect's cage sidebands every
+    /// 0.42 order), where the clipped mean counts the lines as floor.
+    pub(crate) fn with_median_floor(mut self) -> Self {
+        self.median_floor = true;
+        self
     }
 
     /// Whitened, compressed spectrum of the window of `x` (at `rate_hz`)
@@ -130,11 +142,15 @@ impl FrameAnalyser {
         for (p, c) in self.power.iter_mut().zip(&self.out) {
             *p = c.norm_sqr();
         }
-        local_mean(&self.power, &mut self.cumsum, &mut self.floor);
-        for ((c, &f), &p) in self.clipped.iter_mut().zip(&self.floor).zip(&self.power) {
-            *c = p.min(FLOOR_CLIP * f);
+        if self.median_floor {
+            local_median(&self.power, &mut self.clipped, &mut self.floor);
+        } else {
+            local_mean(&self.power, &mut self.cumsum, &mut self.floor);
+            for ((c, &f), &p) in self.clipped.iter_mut().zip(&self.floor).zip(&self.power) {
+                *c = p.min(FLOOR_CLIP * f);
+            }
+            local_mean(&self.clipped, &mut self.cumsum, &mut self.floor);
         }
-        local_mean(&self.clipped, &mut self.cumsum, &mut self.floor);
         for ((v, &p), &f) in row.iter_mut().zip(&self.power).zip(&self.floor) {
             *v = if f > 0.0 {
                 ((p / f).ln_1p() - NOISE_MEAN_LOG) as f32
@@ -188,6 +204,39 @@ impl Tfr {
         let a = self.g[row];
         let b = self.g[row + 1];
         a + frac * (b - a)
+    }
+}
+
+/// Moving median of `x` over ±FLOOR_HALF_WIDTH, over ln 2 (the mean of
+/// an exponential variable whose median it is), evaluated every
+/// MEDIAN_STRIDE bins and interpolated between.
+fn local_median(x: &[f64], scratch: &mut [f64], out: &mut [f64]) {
+    const MEDIAN_STRIDE: usize = 8;
+    let n = x.len();
+    let mut prev: Option<(usize, f64)> = None;
+    let mut c = 0usize;
+    loop {
+        let lo = c.saturating_sub(FLOOR_HALF_WIDTH);
+        let hi = (c + FLOOR_HALF_WIDTH + 1).min(n);
+        let w = &mut scratch[..hi - lo];
+        w.copy_from_slice(&x[lo..hi]);
+        let mid = w.len() / 2;
+        let (_, m, _) = w.select_nth_unstable_by(mid, f64::total_cmp);
+        let m = *m / std::f64::consts::LN_2;
+        match prev {
+            None => out[c] = m,
+            Some((pc, pm)) => {
+                for (k, o) in out.iter_mut().enumerate().take(c + 1).skip(pc + 1) {
+                    let a = (k - pc) as f64 / (c - pc) as f64;
+                    *o = pm + a * (m - pm);
+                }
+            }
+        }
+        prev = Some((c, m));
+        if c + 1 >= n {
+            break;
+        }
+        c = (c + MEDIAN_STRIDE).min(n - 1);
     }
 }
 

@@ -1,5 +1,5 @@
 //! Shared pieces of the tracker's tests: synthetic records from the crate's
-//! `synth` module, and the acceptance metric.
+//! `synth` module, and the speed-error metric.
 #![allow(dead_code)] // each test binary uses part of it
 
 use axlebox::speed::SpeedProfile;
@@ -8,7 +8,7 @@ use axlebox::synth::{synthesize, ImpulseTrain, Modulation, NoiseLevel, ShaftHarm
 /// The paper's resonator (Table 3): 15.0 kHz, damping ratio 0.050.
 pub const RESONANCE_HZ: f64 = 15_000.0;
 pub const DAMPING_RATIO: f64 = 0.05;
-/// 51.2 kHz, the rig's rate (NOTES.md).
+/// 51.2 kHz, the rig's rate (docs/paper-notes.md).
 pub const FS_HZ: f64 = 51_200.0;
 
 /// A synthetic fault record's recipe.
@@ -95,8 +95,8 @@ impl Recipe {
 }
 
 /// Relative RMS speed error where the true speed exceeds 20 % of its
-/// maximum, first and last 5 % of the record excluded (the acceptance
-/// metric): sqrt(mean(((est − true)/true)²)).
+/// maximum, first and last 5 % of the record excluded (the metric of
+/// docs/validation_speed.md): sqrt(mean(((est − true)/true)²)).
 pub fn rel_rms_error(
     time_s: &[f64],
     est_rpm: &[f64],
