@@ -75,6 +75,12 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
         est.diagnostics.envelope_band.hi_hz,
         est.diagnostics.dominant_family
     );
+    for j in &est.jumps {
+        println!(
+            "speed jump at {:.3} s: {:.0} -> {:.0} rpm",
+            j.time_s, j.before_rpm, j.after_rpm
+        );
+    }
     if let Some(fit) = &est.fit {
         println!("fitted speed (rpm, t in s): {}", fit.formula());
     }
@@ -204,6 +210,8 @@ struct Summary<'a> {
     confident_fraction: f64,
     speed_rpm: Stats,
     flagged_intervals: Vec<Flagged>,
+    /// Speed jumps found (time_s, before_rpm, after_rpm).
+    jumps: &'a [axlebox::tracker::Jump],
     warnings: &'a [String],
     envelope_band: axlebox::tracker::Band,
     dominant_family: axlebox::tracker::Family,
@@ -286,6 +294,7 @@ impl<'a> Summary<'a> {
                     reason,
                 })
                 .collect(),
+            jumps: &est.jumps,
             warnings: &est.warnings,
             envelope_band: est.diagnostics.envelope_band,
             dominant_family: est.diagnostics.dominant_family,

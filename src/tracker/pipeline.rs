@@ -41,6 +41,11 @@ const PENALTY_AT_MAX_STEP: f64 = 3.0;
 /// confident frame's ridge stands 6–15 z above the row) pay it back, while
 /// a single noise peak in a confident stretch (2–4 z) cannot, out and back.
 const JUMP_COST: f64 = 4.0;
+/// A jump's speeds are read from the track's rows this far from it, s:
+/// beyond the 25 ms either side that the speed score leaves out (rows
+/// there come from windows straddling the step), within a frame hop.
+const JUMP_GAP_S: f64 = 0.025;
+const JUMP_READ_S: f64 = 0.1;
 
 /// Estimates the shaft speed of a raw vibration record.
 ///
@@ -270,20 +275,23 @@ pub fn track(
         }
     };
 
+    let jumps: Vec<Jump> = od
+        .jumps
+        .iter()
+        .map(|j| Jump {
+            time_s: j.time_s,
+            before_rpm: row_speed_near(&r.time_s, &speed_rpm, j.time_s, Side::Before)
+                .unwrap_or(j.before_rpm),
+            after_rpm: row_speed_near(&r.time_s, &speed_rpm, j.time_s, Side::After)
+                .unwrap_or(j.after_rpm),
+        })
+        .collect();
     let mut track = SpeedTrack {
+        jumps,
         time_s: r.time_s,
         speed_rpm,
         confidence: r.confidence,
         flags: r.flags,
-        jumps: od
-            .jumps
-            .iter()
-            .map(|j| Jump {
-                time_s: j.time_s,
-                before_rpm: j.before_rpm,
-                after_rpm: j.after_rpm,
-            })
-            .collect(),
         fit: None,
         warnings: Vec::new(),
         diagnostics: TrackDiagnostics {
@@ -321,4 +329,39 @@ pub fn track(
         }
     }
     Ok(track)
+}
+
+/// Which side of a jump a speed is read on.
+#[derive(Clone, Copy)]
+enum Side {
+    Before,
+    After,
+}
+
+/// The track's speed at a jump's time `at_s`, seen from `side`: the line
+/// through its rows with an estimate between [`JUMP_GAP_S`] and
+/// [`JUMP_READ_S`] from the jump, evaluated at it. The rows closest to the
+/// jump come from windows straddling the step; the line carries the slope
+/// on either side (Eq. 25 falls 640 rpm/s after its step) up to the jump.
+fn row_speed_near(time_s: &[f64], rpm: &[f64], at_s: f64, side: Side) -> Option<f64> {
+    let (mut n, mut st, mut sv, mut stt, mut stv) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for (&t, &v) in time_s.iter().zip(rpm) {
+        let d = match side {
+            Side::Before => at_s - t,
+            Side::After => t - at_s,
+        };
+        if v.is_finite() && d >= JUMP_GAP_S && d <= JUMP_READ_S {
+            let x = t - at_s;
+            n += 1.0;
+            st += x;
+            sv += v;
+            stt += x * x;
+            stv += x * v;
+        }
+    }
+    if n < 2.0 {
+        return None;
+    }
+    let slope = (n * stv - st * sv) / (n * stt - st * st);
+    Some((sv - slope * st) / n)
 }

@@ -61,6 +61,7 @@ fn draw(
     root.fill(&WHITE).map_err(|x| e(&x))?;
     let (top, bottom) = root.split_vertically(HEIGHT_PX * 7 / 10);
     let t_end = track.time_s.last().copied().unwrap_or(1.0).max(1e-3);
+    // f64::max skips the NaN of rows without an estimate.
     let mut top_rpm = track.speed_rpm.iter().copied().fold(0.0, f64::max);
     if let Some((pts, _)) = reference {
         top_rpm = pts.iter().map(|p| p.1).fold(top_rpm, f64::max);
@@ -87,16 +88,43 @@ fn draw(
             .label(label.to_string())
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK));
     }
-    let estimate = track
-        .time_s
-        .iter()
-        .copied()
-        .zip(track.speed_rpm.iter().copied());
-    chart
-        .draw_series(LineSeries::new(estimate, BLUE.stroke_width(1)))
-        .map_err(|x| e(&x))?
-        .label("estimate")
-        .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE));
+    // One line per stretch of rows with an estimate: a gap (NaN rows) and
+    // a speed jump are not joined up.
+    let mut stretches: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    let mut next_jump = track.jumps.iter().map(|j| j.time_s).peekable();
+    for (&t, &v) in track.time_s.iter().zip(&track.speed_rpm) {
+        let crossed = next_jump.next_if(|&tj| tj <= t).is_some();
+        let last = stretches.last_mut().expect("one stretch at least");
+        if (crossed || !v.is_finite()) && !last.is_empty() {
+            stretches.push(Vec::new());
+        }
+        if v.is_finite() {
+            stretches.last_mut().expect("pushed").push((t, v));
+        }
+    }
+    for (k, s) in stretches.into_iter().filter(|s| !s.is_empty()).enumerate() {
+        let series = chart
+            .draw_series(LineSeries::new(s, BLUE.stroke_width(1)))
+            .map_err(|x| e(&x))?;
+        if k == 0 {
+            series
+                .label("estimate")
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE));
+        }
+    }
+    for (k, j) in track.jumps.iter().enumerate() {
+        let series = chart
+            .draw_series(LineSeries::new(
+                [(j.time_s, 0.0), (j.time_s, top_rpm)],
+                MAGENTA.stroke_width(1),
+            ))
+            .map_err(|x| e(&x))?;
+        if k == 0 {
+            series
+                .label("speed jump")
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MAGENTA));
+        }
+    }
     if let Some(fit) = &track.fit {
         let curve = track.time_s.iter().map(|&t| (t, fit.eval(t)));
         chart
