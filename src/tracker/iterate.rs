@@ -32,6 +32,13 @@ const JUMP_SPAN_REVOLUTIONS: f64 = 3.0;
 const LAW_FRAMES: usize = 3;
 /// Frames without evidence either side of a jump that may straddle it.
 const STRADDLE_FRAMES: usize = 1;
+/// Smallest step, as a fraction of the slower side's speed, that the laws
+/// either side must show at the located time for the ridge's change to be a
+/// jump: each law, extrapolated from frames a hop or more away, may be off
+/// by up to 5 % (the reach of the jump search's law scales), so a smaller
+/// step is a steep stretch of a continuous speed (a 1500 rpm/s chirp shows
+/// 0.2–2 %), while Eq. 25's step is 20 %.
+const MIN_STEP_FRACTION: f64 = 0.05;
 
 /// A jump of the ridge, located.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -189,12 +196,38 @@ fn locate_jumps(p: &Passes, rpm: &[f64], seen: &[bool]) -> Vec<FrameJump> {
         let interval = ((g as f64 - 0.5) * hop, (h as f64 + 0.5) * hop);
         if let Some(l) = locate(&p.jump_signal, &before, &after, interval, span_s) {
             let t = l.time_s;
+            let (b, a) = (
+                (l.before_scale * before(t)).max(0.0),
+                (l.after_scale * after(t)).max(0.0),
+            );
+            if (a - b).abs() < MIN_STEP_FRACTION * a.min(b) {
+                continue;
+            }
             out.push(FrameJump {
                 frame: f,
                 time_s: t,
-                before_rpm: (l.before_scale * before(t)).max(0.0),
-                after_rpm: (l.after_scale * after(t)).max(0.0),
+                before_rpm: b,
+                after_rpm: a,
             });
+        }
+    }
+    in_time_order(out, hop)
+}
+
+/// `jumps` sorted by time, of any two within a hop of each other only the
+/// larger step kept: the row stretches between jumps must not overlap.
+fn in_time_order(mut jumps: Vec<FrameJump>, hop_s: f64) -> Vec<FrameJump> {
+    jumps.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    let size = |j: &FrameJump| (j.after_rpm - j.before_rpm).abs();
+    let mut out: Vec<FrameJump> = Vec::with_capacity(jumps.len());
+    for j in jumps {
+        match out.last_mut() {
+            Some(last) if j.time_s - last.time_s < hop_s => {
+                if size(&j) > size(last) {
+                    *last = j;
+                }
+            }
+            _ => out.push(j),
         }
     }
     out

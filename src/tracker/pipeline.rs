@@ -350,7 +350,7 @@ fn row_speed_near(time_s: &[f64], rpm: &[f64], at_s: f64, side: Side) -> Option<
             Side::Before => at_s - t,
             Side::After => t - at_s,
         };
-        if v.is_finite() && d >= JUMP_GAP_S && d <= JUMP_READ_S {
+        if v.is_finite() && (JUMP_GAP_S..=JUMP_READ_S).contains(&d) {
             let x = t - at_s;
             n += 1.0;
             st += x;
