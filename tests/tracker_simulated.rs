@@ -10,9 +10,12 @@
 //! meet the contract; not told, it must flag the track as ambiguous rather
 //! than give a confident speed.
 //!
-//! Each case simulates 60 s of the model (about a minute of CPU), so the
-//! tests are `#[ignore]`d; run them with `cargo test --release --test
-//! tracker_simulated -- --ignored --nocapture`.
+//! The full 60 s costs about a minute of CPU per case, so each test
+//! simulates [`SIM_DURATION_S`] of its quartic from [`SIM_START_S`] on
+//! (the quartic re-expanded about that time): the stretch where the inner
+//! case's speed climbs to its top, where the tracker erred most on the
+//! full records. The full records are tracked by the replication
+//! (`replicate all`).
 
 mod tracker_common;
 
@@ -22,7 +25,7 @@ use axlebox::case::load_case;
 use axlebox::model::Variant;
 use axlebox::replication::simulate_channel;
 use axlebox::signal::{analyze, AnalysisOptions};
-use axlebox::speed::SpeedProfile;
+use axlebox::speed::{SpeedProfile, SpeedSpec};
 use axlebox::tracker::{track, Family, TrackerOptions};
 use indicatif::ProgressBar;
 use tracker_common::rel_rms_error;
@@ -33,8 +36,31 @@ const MAX_REL_RMS: f64 = 0.01;
 /// The contract's bound on the 1× fault order found with the estimated speed.
 const MAX_ORDER_ERROR: f64 = 0.005;
 
-/// The case's record as the replication builds it: the analysed channel
-/// with its noise, the true speed and the 1× fault order.
+/// Where in the case's 60 s the simulated stretch starts, s.
+const SIM_START_S: f64 = 38.0;
+/// Length of the simulated stretch, s: 38–48 s holds the inner case's
+/// climb to its 1923 rpm top (and the outer case's slow fall), some 60
+/// windows of 6 revolutions; the four cases run in about 8 s of CPU.
+const SIM_DURATION_S: f64 = 10.0;
+
+/// Coefficients (highest power first) of p(t + t0) for p's `coefficients`:
+/// the k-th coefficient of the shifted polynomial is p⁽ᵏ⁾(t0) / k!.
+fn shifted(coefficients: &[f64], t0: f64) -> Vec<f64> {
+    // Ascending powers, then repeated synthetic division by (t − t0).
+    let mut c: Vec<f64> = coefficients.iter().rev().copied().collect();
+    let n = c.len();
+    for k in 0..n {
+        for j in (k..n - 1).rev() {
+            c[j] += t0 * c[j + 1];
+        }
+    }
+    c.reverse();
+    c
+}
+
+/// The case's record as the replication builds it, over the stretch
+/// [`SIM_START_S`] + [`SIM_DURATION_S`]: the analysed channel with its
+/// noise, the true speed and the 1× fault order.
 fn simulate(case: &str, variant: Variant) -> (Vec<f64>, f64, SpeedProfile, f64) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("cases")
@@ -43,6 +69,18 @@ fn simulate(case: &str, variant: Variant) -> (Vec<f64>, f64, SpeedProfile, f64) 
     assert!(case.simulation.noise.is_some(), "the case adds noise");
     let mut spec = case.simulation;
     spec.variant = variant;
+    let SpeedSpec::Polynomial {
+        coefficients_rpm,
+        below_zero,
+    } = &spec.speed
+    else {
+        panic!("the quartic cases' speed is a polynomial");
+    };
+    spec.speed = SpeedSpec::Polynomial {
+        coefficients_rpm: shifted(coefficients_rpm, SIM_START_S),
+        below_zero: *below_zero,
+    };
+    spec.duration_s = SIM_DURATION_S;
     let (x, sim) =
         simulate_channel(&spec, case.analysis.channel, &ProgressBar::hidden()).expect("run");
     let fs = spec.fs_hz;
@@ -115,13 +153,11 @@ fn check_known(case: &str, variant: Variant, family: Family) {
 }
 
 #[test]
-#[ignore = "simulates 60 s of the model (about a minute of CPU)"]
 fn paper_inner_quartic() {
     check_known("exp-inner-quartic.toml", Variant::Paper, Family::Inner);
 }
 
 #[test]
-#[ignore = "simulates 60 s of the model (about a minute of CPU)"]
 fn paper_outer_quartic() {
     check_known("exp-outer-quartic.toml", Variant::Paper, Family::Outer);
 }
@@ -132,13 +168,22 @@ fn paper_outer_quartic() {
 /// BPFI harmonics tie those lines to the true speed (before the comb
 /// scored them, the ridge followed the slow reading: 90 % error).
 #[test]
-#[ignore = "simulates 60 s of the model (about a minute of CPU)"]
 fn consistent_inner_quartic() {
     check_known("exp-inner-quartic.toml", Variant::Consistent, Family::Inner);
 }
 
 #[test]
-#[ignore = "simulates 60 s of the model (about a minute of CPU)"]
 fn consistent_outer_quartic() {
     check_known("exp-outer-quartic.toml", Variant::Consistent, Family::Outer);
+}
+
+#[test]
+fn a_shifted_quartic_is_the_same_curve() {
+    let p = [-0.0028, 0.3423, -14.3913, 251.987, -6.0213e-4];
+    let q = shifted(&p, SIM_START_S);
+    let eval = |c: &[f64], t: f64| c.iter().fold(0.0, |acc, &a| acc * t + a);
+    for t in [0.0, 1.0, 4.5] {
+        let (a, b) = (eval(&p, t + SIM_START_S), eval(&q, t));
+        assert!((a - b).abs() <= 1e-9 * a.abs(), "{a} against {b} at {t} s");
+    }
 }
