@@ -217,9 +217,32 @@ pub const CONFIDENT: f64 = 0.5;
 
 impl SpeedTrack {
     /// The track as a speed profile (monotone cubic through the rows) for
-    /// angular resampling by the analysis.
+    /// angular resampling by the analysis. Rows without an estimate are
+    /// bridged linearly between the estimates either side; before the
+    /// first estimate and after the last the shaft is taken at rest (those
+    /// rows have no estimate because the shaft turns too slowly, or not at
+    /// all, for the record to show it).
     pub fn to_profile(&self) -> SpeedProfile {
-        let speeds: Vec<f64> = self.speed_rpm.iter().map(|v| v.max(0.0)).collect();
+        let known: Vec<usize> = (0..self.speed_rpm.len())
+            .filter(|&i| self.speed_rpm[i].is_finite())
+            .collect();
+        let speeds: Vec<f64> = (0..self.speed_rpm.len())
+            .map(|i| {
+                let v = self.speed_rpm[i];
+                if v.is_finite() {
+                    return v.max(0.0);
+                }
+                let k = known.partition_point(|&j| j < i);
+                match (k.checked_sub(1).map(|k| known[k]), known.get(k)) {
+                    (Some(a), Some(&b)) => {
+                        let w =
+                            (self.time_s[i] - self.time_s[a]) / (self.time_s[b] - self.time_s[a]);
+                        ((1.0 - w) * self.speed_rpm[a] + w * self.speed_rpm[b]).max(0.0)
+                    }
+                    _ => 0.0,
+                }
+            })
+            .collect();
         SpeedProfile::Tabulated(
             Tabulated::new(self.time_s.clone(), speeds)
                 .expect("track rows have increasing times and finite speeds"),
@@ -298,6 +321,18 @@ mod tests {
                 ridge_z: Vec::new(),
             },
         }
+    }
+
+    #[test]
+    fn a_profile_bridges_rows_without_estimate_and_rests_beyond_the_ends() {
+        let mut t = track_with(vec![RowFlag::Confident; 6]);
+        t.speed_rpm = vec![f64::NAN, 1000.0, f64::NAN, f64::NAN, 1600.0, f64::NAN];
+        let p = t.to_profile();
+        // Rows 5 ms apart: row 2 lies a third of the way from row 1 to 4.
+        assert_eq!(p.speed_rpm(0.0), 0.0);
+        assert!((p.speed_rpm(0.010) - 1200.0).abs() < 1e-9);
+        assert!((p.speed_rpm(0.015) - 1400.0).abs() < 1e-9);
+        assert_eq!(p.speed_rpm(0.025), 0.0);
     }
 
     #[test]
