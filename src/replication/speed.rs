@@ -80,12 +80,20 @@ pub fn estimate_speed(
     };
     let est = track(x, fs_hz, orders, &opts)?;
     let duration_s = x.len() as f64 / fs_hz;
-    let true_rpm: Vec<f64> = est.time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
-    let estimate_rel_rms = scored_rel_rms(&est.time_s, &est.speed_rpm, &true_rpm, duration_s);
+    // Rows without an estimate (NaN: the shaft at rest or too slow for the
+    // record to show it) have nothing to compare or draw.
+    let (time_s, estimated_rpm): (Vec<f64>, Vec<f64>) = est
+        .time_s
+        .iter()
+        .zip(&est.speed_rpm)
+        .filter(|(_, v)| v.is_finite())
+        .unzip();
+    let true_rpm: Vec<f64> = time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
+    let estimate_rel_rms = scored_rel_rms(&time_s, &estimated_rpm, &true_rpm, duration_s);
     let (fitted_rpm, fit_coefficients_rpm, fit_formula, fit_rel_rms) = match &est.fit {
         Some(fit) => {
-            let fitted: Vec<f64> = est.time_s.iter().map(|&t| fit.eval(t)).collect();
-            let score = scored_rel_rms(&est.time_s, &fitted, &true_rpm, duration_s);
+            let fitted: Vec<f64> = time_s.iter().map(|&t| fit.eval(t)).collect();
+            let score = scored_rel_rms(&time_s, &fitted, &true_rpm, duration_s);
             (fitted, fit.coefficients_rpm.clone(), fit.formula(), score)
         }
         None => (Vec::new(), Vec::new(), String::new(), f64::NAN),
@@ -93,8 +101,8 @@ pub fn estimate_speed(
     Ok(EstimatedSpeed {
         profile: est.to_profile(),
         comparison: SpeedComparison {
-            time_s: est.time_s.clone(),
-            estimated_rpm: est.speed_rpm.clone(),
+            time_s,
+            estimated_rpm,
             true_rpm,
             fitted_rpm,
             fit_coefficients_rpm,

@@ -217,8 +217,15 @@ fn finite(v: f64) -> Option<f64> {
 fn score_track(est: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) -> TrackerOutcome {
     let confident = est.require_confident().is_ok();
     let speed_rel_rms = confident.then(|| {
-        let true_rpm: Vec<f64> = est.time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
-        scored_rel_rms(&est.time_s, &est.speed_rpm, &true_rpm, duration_s)
+        // Rows without an estimate (NaN) have nothing to compare.
+        let (time_s, rpm): (Vec<f64>, Vec<f64>) = est
+            .time_s
+            .iter()
+            .zip(&est.speed_rpm)
+            .filter(|(_, v)| v.is_finite())
+            .unzip();
+        let true_rpm: Vec<f64> = time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
+        scored_rel_rms(&time_s, &rpm, &true_rpm, duration_s)
     });
     TrackerOutcome {
         confident_fraction: est.confident_fraction(),
