@@ -18,10 +18,11 @@ use axlebox::tracker::score::score_track;
 use axlebox::tracker::{track, Family, Jump, RowFlag, SpeedTrack, TrackerOptions, CONFIDENT};
 use tracker_common::{Recipe, FS_HZ};
 
-/// Bound on the relative RMS speed error over the scored rows (the bound
-/// the Eq. 25 cases gate on, docs/validation_speed.md).
+/// Bound on the relative RMS speed error over the scored rows: the bound
+/// of the replication's speed checks (`cases/*.toml`, `bound = 0.01`).
 const MAX_REL_RMS: f64 = 0.01;
-/// Share of the scored rows that must be confident (the same gate's).
+/// Share of the scored rows that must be confident: nine in ten, so a
+/// track may flag the frames where windows straddle a corner of the law.
 const MIN_CONFIDENT_SHARE: f64 = 0.9;
 /// A true jump must be located within this, s: two rows of the 200 rows/s
 /// track, a tenth of the 0.1 s frame hop.

@@ -77,8 +77,9 @@ const MIN_CALIBRATION_SHARE: f64 = 0.5;
 /// of its 0.4 % grid step; a demodulated phase that moves it by more than
 /// 1 % (2.5 grid steps) has slipped a cycle or caught a neighbouring line
 /// (a cage sideband, 0.42 order from a roller's 5.73, leaks into its band
-/// on Eq. 25's sine stage), and is no refinement. Measured on the Eq. 25
-/// records and the 60 s quartic cases (docs/validation_speed.md).
+/// on Eq. 25's sine stage), and is no refinement. Without this bound the
+/// consistent roller record at 512 kHz read 7.7 % relative RMS against
+/// 1.1 % with it; the 60 s inner quartic case 0.54 % against 0.13 %.
 const MAX_CORRECTION: f64 = 0.01;
 /// Rows fewer than this make no stretch worth refining.
 const MIN_ROWS: usize = 4;
