@@ -130,9 +130,10 @@ pub enum Check {
         #[serde(default)]
         speed: Option<SpeedSource>,
     },
-    /// The speed estimated from the vibration is within `bound` (relative RMS
-    /// over the part above 20 % of max speed, first and last 5 % excluded) of
-    /// the simulated speed.
+    /// The speed estimated from the vibration is within `bound` of the
+    /// simulated speed: relative RMS over the rows above 20 % of top speed,
+    /// first and last 5 % and 25 ms either side of a speed jump excluded
+    /// (`axlebox::tracker::score`).
     SpeedEstimate {
         kind: CheckKind,
         variant: Variant,

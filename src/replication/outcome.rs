@@ -4,6 +4,7 @@ use super::level::LevelSpectrum;
 use crate::analysis::Analysis;
 use crate::case::{CheckKind, SpeedSource};
 use crate::model::Variant;
+use crate::tracker::Jump;
 
 /// The speed used by an analysis that estimated it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -20,8 +21,16 @@ pub struct SpeedComparison {
     pub fit_coefficients_rpm: Vec<f64>,
     /// The fit in the paper's form `f(t) = a4 t^4 + … + a0` (empty without).
     pub fit_formula: String,
-    /// Relative RMS error of the estimate over the scored span.
+    /// Relative RMS error of the estimate over the scored rows
+    /// (`axlebox::tracker::score`): NaN when no row has an estimate.
     pub estimate_rel_rms: f64,
+    /// Share of the scored rows the tracker is confident in.
+    pub confident_share: f64,
+    /// The speed jumps the tracker reports.
+    pub jumps: Vec<Jump>,
+    /// Per true jump of the simulated speed, the reported minus true time,
+    /// s (`None` when the tracker missed it).
+    pub jump_errors_s: Vec<Option<f64>>,
     /// Relative RMS error of the fit against the true speed (NaN without).
     pub fit_rel_rms: f64,
 }
@@ -117,6 +126,18 @@ pub enum RunRole {
     Other,
 }
 
+/// A speed source a run could not be analysed under: the tracker found no
+/// usable speed in the record, or the analysis refused the one it found.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Unanalysed {
+    /// The speed source.
+    pub speed_source: SpeedSource,
+    /// Why, in words.
+    pub reason: String,
+    /// The estimated speed, when the tracker gave one.
+    pub speed: Option<SpeedComparison>,
+}
+
 /// How a run is named in headings and charts: "paper, L0 = 1 mm".
 pub fn run_label(variant: Variant, fault_size_mm: f64) -> String {
     format!("{}, L0 = {fault_size_mm} mm", variant.name())
@@ -135,8 +156,11 @@ pub struct RunOutcome {
     pub peak_accel_m_s2: f64,
     /// RMS acceleration of the analysed channel, m/s².
     pub rms_accel_m_s2: f64,
-    /// One analysis per speed source, in the case's order (never empty).
+    /// One analysis per speed source, in the case's order (never empty:
+    /// the first source's analysis is the run's).
     pub analyses: Vec<SourcedAnalysis>,
+    /// Later speed sources the run could not be analysed under, and why.
+    pub unanalysed: Vec<Unanalysed>,
     /// Power spectral density of the analysed channel over the analysed
     /// span, for a control: its level in another run's band (empty for
     /// other runs; not in the JSON).
@@ -175,6 +199,7 @@ impl RunOutcome {
             peak_accel_m_s2: peak,
             rms_accel_m_s2: rms,
             analyses,
+            unanalysed: Vec::new(),
             level_spectrum,
             charts: Vec::new(),
         }
@@ -192,7 +217,18 @@ impl RunOutcome {
 
     /// The first estimated speed of the run, if a source estimated one.
     pub fn estimated_speed(&self) -> Option<&SpeedComparison> {
-        self.analyses.iter().find_map(|a| a.speed.as_ref())
+        self.analyses
+            .iter()
+            .find_map(|a| a.speed.as_ref())
+            .or_else(|| self.unanalysed.iter().find_map(|u| u.speed.as_ref()))
+    }
+
+    /// Why the run has no analysis under `source`, when it has none.
+    pub fn unanalysed_reason(&self, source: SpeedSource) -> Option<&str> {
+        self.unanalysed
+            .iter()
+            .find(|u| u.speed_source == source)
+            .map(|u| u.reason.as_str())
     }
 }
 

@@ -4,14 +4,8 @@ use super::outcome::SpeedComparison;
 use super::ReplicationError;
 use crate::bearing::{CharacteristicOrders, FaultLine};
 use crate::speed::SpeedProfile;
+use crate::tracker::score::{score_track, series_rel_rms};
 use crate::tracker::{track, Family, TrackerOptions};
-
-/// The scored span: rows where the true speed exceeds this fraction of its
-/// maximum (where any speed is worth scoring)…
-pub const SCORED_MIN_SPEED_FRACTION: f64 = 0.2;
-/// …with this fraction of the record cut at each end, where any tracker's
-/// frames are partial.
-pub const SCORED_EDGE_FRACTION: f64 = 0.05;
 
 /// An estimated speed and how it compares with the truth.
 pub struct EstimatedSpeed {
@@ -19,27 +13,6 @@ pub struct EstimatedSpeed {
     pub profile: SpeedProfile,
     /// Estimate, fit and truth side by side, with their scores.
     pub comparison: SpeedComparison,
-}
-
-/// Relative RMS difference of `a` from `truth` over the scored span.
-pub fn scored_rel_rms(time_s: &[f64], a: &[f64], truth: &[f64], duration_s: f64) -> f64 {
-    let top = truth.iter().copied().fold(0.0f64, f64::max);
-    let (lo, hi) = (
-        SCORED_EDGE_FRACTION * duration_s,
-        (1.0 - SCORED_EDGE_FRACTION) * duration_s,
-    );
-    let (mut num, mut den) = (0.0, 0.0);
-    for ((&t, &x), &y) in time_s.iter().zip(a).zip(truth) {
-        if t >= lo && t <= hi && y > SCORED_MIN_SPEED_FRACTION * top {
-            num += (x - y).powi(2);
-            den += y * y;
-        }
-    }
-    if den > 0.0 {
-        (num / den).sqrt()
-    } else {
-        f64::NAN
-    }
 }
 
 /// The tracker's comb family of a fault line.
@@ -80,34 +53,34 @@ pub fn estimate_speed(
     };
     let est = track(x, fs_hz, orders, &opts)?;
     let duration_s = x.len() as f64 / fs_hz;
-    // Rows without an estimate (NaN: the shaft at rest or too slow for the
-    // record to show it) have nothing to compare or draw.
-    let (time_s, estimated_rpm): (Vec<f64>, Vec<f64>) = est
-        .time_s
-        .iter()
-        .zip(&est.speed_rpm)
-        .filter(|(_, v)| v.is_finite())
-        .unzip();
-    let true_rpm: Vec<f64> = time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
-    let estimate_rel_rms = scored_rel_rms(&time_s, &estimated_rpm, &true_rpm, duration_s);
+    let true_rpm: Vec<f64> = est.time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
+    let score = score_track(&est, truth, duration_s);
     let (fitted_rpm, fit_coefficients_rpm, fit_formula, fit_rel_rms) = match &est.fit {
         Some(fit) => {
-            let fitted: Vec<f64> = time_s.iter().map(|&t| fit.eval(t)).collect();
-            let score = scored_rel_rms(&time_s, &fitted, &true_rpm, duration_s);
-            (fitted, fit.coefficients_rpm.clone(), fit.formula(), score)
+            let fitted: Vec<f64> = est.time_s.iter().map(|&t| fit.eval(t)).collect();
+            let fit_score = series_rel_rms(&est.time_s, &fitted, truth, duration_s);
+            (
+                fitted,
+                fit.coefficients_rpm.clone(),
+                fit.formula(),
+                fit_score,
+            )
         }
         None => (Vec::new(), Vec::new(), String::new(), f64::NAN),
     };
     Ok(EstimatedSpeed {
         profile: est.to_profile(),
         comparison: SpeedComparison {
-            time_s,
-            estimated_rpm,
+            time_s: est.time_s.clone(),
+            estimated_rpm: est.speed_rpm.clone(),
             true_rpm,
             fitted_rpm,
             fit_coefficients_rpm,
             fit_formula,
-            estimate_rel_rms,
+            estimate_rel_rms: score.rel_rms,
+            confident_share: score.confident_share,
+            jumps: est.jumps.clone(),
+            jump_errors_s: score.jumps.iter().map(|j| j.error_s).collect(),
             fit_rel_rms,
         },
     })

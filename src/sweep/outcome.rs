@@ -11,9 +11,9 @@ use std::path::Path;
 use crate::analysis::analyze;
 use crate::bearing::Family;
 use crate::io::{read_recording, ChannelSelector, ReadOptions};
-use crate::replication::scored_rel_rms;
 use crate::simulation::{channel_index, Simulation};
 use crate::speed::SpeedProfile;
+use crate::tracker::score::series_rel_rms;
 use crate::tracker::{track, SpeedTrack};
 
 use super::analysis::{KnownFault, OrdersRun, SweepAnalysis};
@@ -184,17 +184,8 @@ fn finite(v: f64) -> Option<f64> {
 
 fn score_track(est: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) -> TrackerOutcome {
     let confident = est.require_confident().is_ok();
-    let speed_rel_rms = confident.then(|| {
-        // Rows without an estimate (NaN) have nothing to compare.
-        let (time_s, rpm): (Vec<f64>, Vec<f64>) = est
-            .time_s
-            .iter()
-            .zip(&est.speed_rpm)
-            .filter(|(_, v)| v.is_finite())
-            .unzip();
-        let true_rpm: Vec<f64> = time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
-        scored_rel_rms(&time_s, &rpm, &true_rpm, duration_s)
-    });
+    let speed_rel_rms =
+        confident.then(|| series_rel_rms(&est.time_s, &est.speed_rpm, truth, duration_s));
     TrackerOutcome {
         confident_fraction: est.confident_fraction(),
         speed_rel_rms: speed_rel_rms.filter(|v| v.is_finite()),

@@ -105,33 +105,69 @@ pub fn truth_jumps(truth: &SpeedProfile, duration_s: f64) -> Vec<f64> {
     out
 }
 
+/// Which rows are scored: the rule of the module's header, once.
+struct ScoredRows {
+    top_rpm: f64,
+    lo_s: f64,
+    hi_s: f64,
+    jumps_s: Vec<f64>,
+}
+
+impl ScoredRows {
+    fn new(true_rpm: &[f64], truth: &SpeedProfile, duration_s: f64) -> Self {
+        ScoredRows {
+            top_rpm: true_rpm.iter().copied().fold(0.0f64, f64::max),
+            lo_s: SCORED_EDGE_FRACTION * duration_s,
+            hi_s: (1.0 - SCORED_EDGE_FRACTION) * duration_s,
+            jumps_s: truth_jumps(truth, duration_s),
+        }
+    }
+
+    fn contains(&self, t: f64, true_rpm: f64) -> bool {
+        let near_jump = self.jumps_s.iter().any(|&j| (t - j).abs() <= JUMP_GUARD_S);
+        t >= self.lo_s
+            && t <= self.hi_s
+            && true_rpm > SCORED_MIN_SPEED_FRACTION * self.top_rpm
+            && !near_jump
+    }
+}
+
+/// Norm-relative RMS error of any speed series (`rpm` at `time_s`, e.g. a
+/// polynomial fitted to a track) against `truth`, over the scored rows
+/// with a finite value; NaN when there is none.
+pub fn series_rel_rms(time_s: &[f64], rpm: &[f64], truth: &SpeedProfile, duration_s: f64) -> f64 {
+    let true_rpm: Vec<f64> = time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
+    let rows = ScoredRows::new(&true_rpm, truth, duration_s);
+    let (mut num, mut den) = (0.0, 0.0);
+    for ((&t, &x), &y) in time_s.iter().zip(rpm).zip(&true_rpm) {
+        if rows.contains(t, y) && x.is_finite() {
+            num += (x - y).powi(2);
+            den += y * y;
+        }
+    }
+    if den > 0.0 {
+        (num / den).sqrt()
+    } else {
+        f64::NAN
+    }
+}
+
 /// Scores `track` against `truth` over a record of `duration_s`, the true
 /// jumps being found in `truth` itself ([`truth_jumps`]).
 pub fn score_track(track: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) -> TrackScore {
-    let jumps_s = truth_jumps(truth, duration_s);
     let true_rpm: Vec<f64> = track.time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
-    let top = true_rpm.iter().copied().fold(0.0f64, f64::max);
-    let (lo, hi) = (
-        SCORED_EDGE_FRACTION * duration_s,
-        (1.0 - SCORED_EDGE_FRACTION) * duration_s,
-    );
-    let (mut num, mut den) = (0.0, 0.0);
+    let rows = ScoredRows::new(&true_rpm, truth, duration_s);
     let (mut scored, mut confident, mut missing) = (0usize, 0usize, 0usize);
     for (i, (&t, &y)) in track.time_s.iter().zip(&true_rpm).enumerate() {
-        let near_jump = jumps_s.iter().any(|&j| (t - j).abs() <= JUMP_GUARD_S);
-        if t < lo || t > hi || y <= SCORED_MIN_SPEED_FRACTION * top || near_jump {
+        if !rows.contains(t, y) {
             continue;
         }
         scored += 1;
         confident += usize::from(track.flags[i] == RowFlag::Confident);
-        let x = track.speed_rpm[i];
-        if x.is_finite() {
-            num += (x - y).powi(2);
-            den += y * y;
-        } else {
-            missing += 1;
-        }
+        missing += usize::from(!track.speed_rpm[i].is_finite());
     }
+    let rel_rms = series_rel_rms(&track.time_s, &track.speed_rpm, truth, duration_s);
+    let jumps_s = rows.jumps_s;
     let share = |n: usize| {
         if scored > 0 {
             n as f64 / scored as f64
@@ -160,11 +196,7 @@ pub fn score_track(track: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) ->
         })
         .collect();
     TrackScore {
-        rel_rms: if den > 0.0 {
-            (num / den).sqrt()
-        } else {
-            f64::NAN
-        },
+        rel_rms,
         scored_rows: scored,
         confident_share: share(confident),
         no_estimate_share: share(missing),

@@ -2,8 +2,9 @@
 //! polynomial fit against the simulated speed.
 
 use super::{outcome, Context};
-use crate::case::Check;
-use crate::replication::outcome::CheckOutcome;
+use crate::case::{Check, SpeedSource};
+use crate::replication::outcome::{CheckOutcome, SpeedComparison};
+use crate::tracker::score::{JUMP_GUARD_S, SCORED_EDGE_FRACTION, SCORED_MIN_SPEED_FRACTION};
 
 pub(super) fn rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
     let (kind, variant, bound, is_fit) = match check {
@@ -43,14 +44,40 @@ pub(super) fn rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
                 (None, false) => Some("no estimated speed".into()),
                 (Some(_), false) => Some("outside bound".into()),
             };
-            o.evidence = format!(
-                "relative RMS over the span above 20 % of top speed, first/last 5 % excluded: {:.3} %",
-                100.0 * score
-            );
+            o.evidence = match (speed, r.unanalysed_reason(SpeedSource::Estimated)) {
+                (None, Some(reason)) => format!("no estimated speed: {reason}"),
+                _ => evidence(score, speed),
+            };
             if let (true, Some(s)) = (is_fit, speed) {
                 o.evidence.push_str(&format!("; fit {}", s.fit_formula));
             }
             o
         })
         .collect()
+}
+
+/// The check's evidence in words: the score and how it was taken, the share
+/// of confident rows and where each jump of the true speed was found.
+fn evidence(score: f64, speed: Option<&SpeedComparison>) -> String {
+    let mut text = format!(
+        "relative RMS over the rows above {:.0} % of top speed, first/last {:.0} % and \
+         {:.0} ms either side of a speed jump excluded: {:.3} %",
+        100.0 * SCORED_MIN_SPEED_FRACTION,
+        100.0 * SCORED_EDGE_FRACTION,
+        1e3 * JUMP_GUARD_S,
+        100.0 * score
+    );
+    if let Some(s) = speed {
+        text.push_str(&format!(
+            "; {:.0} % of those rows confident",
+            100.0 * s.confident_share
+        ));
+        for e in &s.jump_errors_s {
+            match e {
+                Some(e) => text.push_str(&format!("; speed jump located {:+.1} ms", 1e3 * e)),
+                None => text.push_str("; speed jump not found"),
+            }
+        }
+    }
+    text
 }
