@@ -95,10 +95,22 @@ pub(crate) fn validate_series(
             ));
         }
         style::check_finite(chart, &format!("series[{i}].x"), s.x)?;
-        style::check_finite(chart, &format!("series[{i}].y"), s.y)?;
+        // NaN ordinates are gaps (a row with no value, e.g. no speed
+        // estimate); infinities are errors.
+        if let Some(k) = s.y.iter().position(|v| v.is_infinite()) {
+            return Err(ReportError::invalid(
+                chart,
+                format!("series[{i}].y[{k}]"),
+                format!("must be finite or NaN (a gap), got {}", s.y[k]),
+            ));
+        }
     }
     let x = style::extent(series.iter().flat_map(|s| s.x.iter().copied()));
-    let y = style::extent(series.iter().flat_map(|s| s.y.iter().copied()));
+    let y = style::extent(
+        series
+            .iter()
+            .flat_map(|s| s.y.iter().copied().filter(|v| v.is_finite())),
+    );
     match (x, y) {
         (Some(x), Some(y)) => Ok((x, y)),
         _ => Err(ReportError::invalid(
@@ -214,14 +226,36 @@ pub(crate) fn draw_one(
     let style = colour.stroke_width(LINE_PX);
     let width_px = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
     let monotone = s.x.windows(2).all(|w| w[0] <= w[1]);
-    let points: Vec<(f64, f64)> = s.x.iter().copied().zip(s.y.iter().copied()).collect();
-    match s.stroke {
-        Stroke::Solid if monotone && s.x.len() > 4 * width_px => {
-            let columns = envelope::reduce_by_x(s.x, s.y, x_range.0, x_range.1, width_px);
-            let column = (x_range.1 - x_range.0) / width_px as f64;
-            let x_of = |k: usize| x_range.0 + (k as f64 + 0.5) * column;
-            envelope::draw(chart, &columns, x_of, style.stroke_width(1), CHART)
+    if s.stroke == Stroke::Solid && monotone && s.x.len() > 4 * width_px {
+        let (x, y): (Vec<f64>, Vec<f64>) =
+            s.x.iter().zip(s.y).filter(|(_, y)| y.is_finite()).unzip();
+        let columns = envelope::reduce_by_x(&x, &y, x_range.0, x_range.1, width_px);
+        let column = (x_range.1 - x_range.0) / width_px as f64;
+        let x_of = |k: usize| x_range.0 + (k as f64 + 0.5) * column;
+        return envelope::draw(chart, &columns, x_of, style.stroke_width(1), CHART);
+    }
+    // One polyline per run of finite ordinates: a NaN is a gap.
+    let mut run: Vec<(f64, f64)> = Vec::new();
+    for (&x, &y) in s.x.iter().zip(s.y) {
+        if y.is_finite() {
+            run.push((x, y));
+        } else if !run.is_empty() {
+            draw_run(chart, std::mem::take(&mut run), s.stroke, style)?;
         }
+    }
+    if !run.is_empty() {
+        draw_run(chart, run, s.stroke, style)?;
+    }
+    Ok(())
+}
+
+fn draw_run(
+    chart: &mut axes::Chart<'_, '_>,
+    points: Vec<(f64, f64)>,
+    stroke: Stroke,
+    style: ShapeStyle,
+) -> Result<(), ReportError> {
+    match stroke {
         Stroke::Solid => chart
             .draw_series(LineSeries::new(points, style))
             .map(|_| ())
