@@ -6,7 +6,9 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::sync::Mutex;
 
 use super::charts::RunCharts;
-use super::outcome::{run_label, RunOutcome, RunRole, SourcedAnalysis, SpeedComparison};
+use super::outcome::{
+    run_label, RunOutcome, RunRole, SourcedAnalysis, SpeedComparison, Unanalysed,
+};
 use super::schedule::{jobs, Queue, Task};
 use super::speed::estimate_speed;
 use super::ReplicationError;
@@ -220,6 +222,7 @@ fn run_job(
                             role,
                         );
                         run.charts = first.charts;
+                        run.unanalysed = first.unanalysed;
                         run.wall_s = sim_s + analysis_s;
                         run
                     })
@@ -253,6 +256,7 @@ struct Record {
 /// A run's analyses of the record, before any re-simulation.
 struct FirstAnalysis {
     analyses: Vec<SourcedAnalysis>,
+    unanalysed: Vec<Unanalysed>,
     charts: Vec<super::charts::Chart>,
 }
 
@@ -266,7 +270,8 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
     let orders = sim.orders();
     let opts = analysis_options(case);
     let mut analyses = Vec::new();
-    for source in case.analysis.speed.iter() {
+    let mut unanalysed = Vec::new();
+    for (i, source) in case.analysis.speed.iter().enumerate() {
         let (profile, speed): (SpeedProfile, Option<SpeedComparison>) = match source {
             SpeedSource::True => (sim.speed().clone(), None),
             SpeedSource::Estimated => {
@@ -277,17 +282,40 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
                     sim.speed(),
                     case.analysis.fit_degree,
                     spec.fault_line().map(Into::into),
-                )?;
-                (est.profile, Some(est.comparison))
+                );
+                match est {
+                    Ok(est) => (est.profile, Some(est.comparison)),
+                    // The run's own analysis cannot do without it.
+                    Err(e) if i == 0 => return Err(e),
+                    Err(e) => {
+                        unanalysed.push(Unanalysed {
+                            speed_source: source,
+                            reason: e.to_string(),
+                            speed: None,
+                        });
+                        continue;
+                    }
+                }
             }
         };
-        analyses.push(SourcedAnalysis {
-            speed_source: source,
-            analysis: analyze(x, fs, &profile, &orders, &opts)?,
-            refit_analysis: None,
-            speed,
-            level_gate: None,
-        });
+        match analyze(x, fs, &profile, &orders, &opts) {
+            Ok(analysis) => analyses.push(SourcedAnalysis {
+                speed_source: source,
+                analysis,
+                refit_analysis: None,
+                speed,
+                level_gate: None,
+            }),
+            Err(e) if i == 0 => return Err(e.into()),
+            // A later source's speed the analysis refuses (a track that
+            // never leaves standstill) fails that source's checks, which
+            // say why; the run's other analyses stand.
+            Err(e) => unanalysed.push(Unanalysed {
+                speed_source: source,
+                reason: e.to_string(),
+                speed,
+            }),
+        }
     }
     let label = run_label(task.spec.variant, task.spec.fault_size_mm);
     let several = case.analysis.speed.is_several();
@@ -297,7 +325,10 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
         fs_hz: fs,
         channel: case.analysis.channel.column(),
         truth: sim.speed(),
-        speed: analyses.iter().find_map(|a| a.speed.as_ref()),
+        speed: analyses
+            .iter()
+            .find_map(|a| a.speed.as_ref())
+            .or_else(|| unanalysed.iter().find_map(|u| u.speed.as_ref())),
         spectra: analyses
             .iter()
             .map(|a| (several.then_some(a.speed_source), &a.analysis))
@@ -306,7 +337,11 @@ fn analyse(task: &Task, record: &Record) -> Result<FirstAnalysis, ReplicationErr
     }
     .render()
     .map_err(|e| ReplicationError::Report(e.to_string()))?;
-    Ok(FirstAnalysis { analyses, charts })
+    Ok(FirstAnalysis {
+        analyses,
+        unanalysed,
+        charts,
+    })
 }
 
 /// The paper's loop: the record re-simulated under the fitted speed and

@@ -155,7 +155,7 @@ fn fill(o: &mut CheckOutcome, j: &Judged, resolution_orders: f64) {
 fn analyses_of<'a>(
     ctx: &Context<'a>,
     line: &LineCheck,
-) -> Vec<(String, Option<(&'a Analysis, String)>)> {
+) -> Vec<(String, Result<(&'a Analysis, String), Option<&'a str>>)> {
     let source = line
         .speed
         .unwrap_or_else(|| ctx.case.analysis.speed.first());
@@ -163,11 +163,11 @@ fn analyses_of<'a>(
     for r in ctx.of_variant(line.variant) {
         let label = ctx.label(r, Some(source));
         match r.analysis(source) {
-            None => out.push((label, None)),
+            None => out.push((label, Err(r.unanalysed_reason(source)))),
             Some(sa) => {
-                out.push((label.clone(), Some((&sa.analysis, String::new()))));
+                out.push((label.clone(), Ok((&sa.analysis, String::new()))));
                 if let Some(refit) = &sa.refit_analysis {
-                    out.push((label, Some((refit, ", re-simulated with the fit".into()))));
+                    out.push((label, Ok((refit, ", re-simulated with the fit".into()))));
                 }
             }
         }
@@ -237,9 +237,12 @@ pub(super) fn rows(
                 line.k
             )
         };
-        let Some((a, suffix)) = analysis else {
-            out.push(no_analysis(name(""), line.kind, source));
-            continue;
+        let (a, suffix) = match analysis {
+            Ok(found) => found,
+            Err(reason) => {
+                out.push(no_analysis(name(""), line.kind, source, reason));
+                continue;
+            }
         };
         let mut o = outcome(name(&suffix), line.kind);
         o.bound = line.bound;

@@ -79,10 +79,18 @@ fn outcome(name: String, kind: CheckKind) -> CheckOutcome {
 }
 
 /// A row for a run that has no analysis under the source a check reads.
-fn no_analysis(name: String, kind: CheckKind, source: SpeedSource) -> CheckOutcome {
+fn no_analysis(
+    name: String,
+    kind: CheckKind,
+    source: SpeedSource,
+    reason: Option<&str>,
+) -> CheckOutcome {
     let mut o = outcome(name, kind);
     o.failure = Some(format!("no analysis under the {} speed", source.name()));
     o.evidence = format!("the run was not analysed under the {} speed", source.name());
+    if let Some(reason) = reason {
+        o.evidence.push_str(&format!(": {reason}"));
+    }
     o
 }
 

@@ -17,7 +17,7 @@ pub(super) fn rows(
         .map(|r| {
             let name = format!("verdict ({})", ctx.label(r, Some(source)));
             let Some(sa) = r.analysis(source) else {
-                return no_analysis(name, kind, source);
+                return no_analysis(name, kind, source, r.unanalysed_reason(source));
             };
             let d = &sa.analysis.diagnosis;
             let band_rms = sa.analysis.signal.evidence.band_rms;
