@@ -45,14 +45,20 @@ fn record_key(task: &Task) -> (SimulationSpec, AnalysedChannel) {
 /// what a run adds to a job whose record another run already pays for.
 const ANALYSIS_SHARE: f64 = 0.2;
 
+/// Records at least this long, s, are [`Job::heavy`] when their speed is
+/// estimated: the 60 s cases. The 7.5 s Eq. 25 records track beside any
+/// other job (with them, `replicate all` peaks at 221 MB max RSS).
+const HEAVY_TRACK_S: f64 = 30.0;
+
 /// Runs analysing one record, simulated once.
 pub(super) struct Job {
     /// Indices into the task list, in task order.
     pub tasks: Vec<usize>,
-    /// Whether a run estimates its speed: the tracker's whole-record spectra
-    /// and time-frequency maps peak at ~130 MB above the record itself
-    /// (heaptrack, 60 s at 51.2 kHz), so two at once would pass the memory
-    /// budget of `replicate all`.
+    /// Whether a run tracks the speed of a long record: the tracker's
+    /// time-frequency maps grow with the record's duration and peak at
+    /// ~130 MB above the record itself for 60 s at 51.2 kHz (heaptrack),
+    /// so two such at once would double `replicate all`'s peak memory.
+    /// Shorter records ([`HEAVY_TRACK_S`]) track alongside anything.
     pub heavy: bool,
     cost: f64,
 }
@@ -64,7 +70,8 @@ pub(super) fn jobs(tasks: &[Task]) -> Vec<Job> {
     let mut jobs: Vec<Job> = Vec::new();
     let mut key_of_job: Vec<usize> = Vec::new();
     for (i, task) in tasks.iter().enumerate() {
-        let heavy = task.case.analysis.speed.contains(SpeedSource::Estimated);
+        let heavy = task.case.analysis.speed.contains(SpeedSource::Estimated)
+            && task.spec.duration_s >= HEAVY_TRACK_S;
         match key_of_job.iter().position(|&k| keys[k] == keys[i]) {
             Some(j) => {
                 let job = &mut jobs[j];
