@@ -239,11 +239,9 @@ mod tests {
             let err = refused("search_window = 0.003", to);
             assert!(err.contains(named), "{to}: {err}");
         }
-        let err = refused(
-            "k = 1\nbound = 0.001",
-            "k = 1\nbound = 0.001\nspeed = \"estimated\"",
-        );
-        assert!(err.contains("checks[0].speed"), "{err}");
+        // A check reading a speed source the analysis does not list.
+        let err = refused("speed = [\"true\", \"estimated\"]", "speed = \"true\"");
+        assert!(err.contains(".speed"), "{err}");
         let err = refused(
             "k = 1\nbound = 0.001",
             "k = 1\nbound = 0.001\nwindow = 0.25",
