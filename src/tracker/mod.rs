@@ -16,9 +16,16 @@
 //!    the comb is then re-evaluated with one window per frame, sized for the
 //!    speed found there, and the ridge re-run ([`adaptive`]); each frame
 //!    gets a confidence and flags ([`confidence`]);
-//! 5. the ridge is refined by angular resampling, order-domain band-pass and
+//! 5. order-domain passes: the signals resampled at uniform angle steps of
+//!    the current estimate (sweeping lines stand still), the comb and ridge
+//!    there, repeated until the ridge stops moving ([`iterate`],
+//!    [`order_domain`]); speed jumps are located between frames by the
+//!    phase coherence of the fault lines across them ([`jump`]);
+//! 6. frames become rows: no estimate (NaN, confidence 0) where the record
+//!    has no evidence, jumps as steps ([`rows`]);
+//! 7. the ridge is refined by angular resampling, order-domain band-pass and
 //!    phase demodulation of the strongest lines ([`refine`]);
-//! 6. optionally a polynomial is fitted ([`fit`]).
+//! 8. optionally a polynomial is fitted ([`fit`]).
 //!
 //! # References
 //! - Q. Leclère, H. André, J. Antoni, *A multi-order probabilistic approach
