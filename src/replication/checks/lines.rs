@@ -152,10 +152,11 @@ fn fill(o: &mut CheckOutcome, j: &Judged, resolution_orders: f64) {
 
 /// The analyses a line check reads in one run: the source's, and its
 /// re-simulation's when the case ran the paper's loop.
-fn analyses_of<'a>(
-    ctx: &Context<'a>,
-    line: &LineCheck,
-) -> Vec<(String, Result<(&'a Analysis, String), Option<&'a str>>)> {
+/// A run's analysis under a check's speed source with its name suffix, or
+/// why the run has none (when it says).
+type RunAnalysis<'a> = Result<(&'a Analysis, String), Option<&'a str>>;
+
+fn analyses_of<'a>(ctx: &Context<'a>, line: &LineCheck) -> Vec<(String, RunAnalysis<'a>)> {
     let source = line
         .speed
         .unwrap_or_else(|| ctx.case.analysis.speed.first());
