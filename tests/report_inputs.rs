@@ -167,3 +167,32 @@ fn mismatched_and_unordered_data_are_refused() {
     let m = message(report::sweep(&SweepChart::default(), &[], &[]));
     assert_eq!(m, "sweep: series: at least one series is needed");
 }
+
+#[test]
+fn a_nan_ordinate_is_a_gap_and_an_infinity_is_refused() {
+    let x = [0.0, 1.0, 2.0, 3.0, 4.0];
+    let params = LinesChart {
+        frame: Frame::new("", "time, s", "speed, rpm").with_size(500, 300),
+        ..LinesChart::default()
+    };
+    let draw = |y: &[f64]| {
+        report::lines(
+            &params,
+            &[Series {
+                name: "",
+                x: &x,
+                y,
+                stroke: Stroke::Solid,
+            }],
+        )
+    };
+    let joined = draw(&[1.0, 2.0, 3.0, 2.0, 1.0]).unwrap();
+    let gapped = draw(&[1.0, 2.0, f64::NAN, 2.0, 1.0]).unwrap();
+    // The gap removes the strokes into and out of the missing row.
+    assert_ne!(joined, gapped);
+    let m = message(draw(&[1.0, f64::INFINITY, 3.0, 2.0, 1.0]));
+    assert_eq!(
+        m,
+        "lines: series[0].y[1]: must be finite or NaN (a gap), got inf"
+    );
+}

@@ -236,14 +236,17 @@ speed = "{speed}"
     fn the_queue_runs_longest_first_and_never_two_heavy_jobs_at_once() {
         let cases = [
             case("short", 1.0, false, false, 0),
-            case("long-heavy", 8.0, true, false, 0),
-            case("heavy", 6.0, true, false, 0),
-            case("middle", 4.0, false, false, 0),
+            case("long-heavy", 80.0, true, false, 0),
+            case("heavy", 60.0, true, false, 0),
+            case("middle", 40.0, false, false, 0),
         ];
         let tasks: Vec<Task> = cases.iter().map(task).collect();
         let jobs = jobs(&tasks);
         let heavy: Vec<bool> = jobs.iter().map(|j| j.heavy).collect();
         assert_eq!(heavy, [false, true, true, false]);
+        // A short record's tracker (Eq. 25's 7.5 s) runs beside anything.
+        let short_tracked = case("short-tracked", 7.5, true, false, 0);
+        assert!(!super::jobs(&[task(&short_tracked)])[0].heavy);
         let queue = Queue::new(&jobs);
         // Longest first; with one heavy job out, the next heavy waits and
         // the next light one goes first.
