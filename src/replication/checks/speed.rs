@@ -42,6 +42,7 @@ pub(super) fn rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
             o.failure = match (speed, o.passed) {
                 (_, true) => None,
                 (None, false) => Some("no estimated speed".into()),
+                (Some(_), false) if score.is_nan() => Some("no estimate".into()),
                 (Some(_), false) => Some("outside bound".into()),
             };
             o.evidence = match (speed, r.unanalysed_reason(SpeedSource::Estimated)) {
@@ -59,13 +60,17 @@ pub(super) fn rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
 /// The check's evidence in words: the score and how it was taken, the share
 /// of confident rows and where each jump of the true speed was found.
 fn evidence(score: f64, speed: Option<&SpeedComparison>) -> String {
+    let value = if score.is_nan() {
+        "no row has an estimate".to_string()
+    } else {
+        format!("{:.3} %", 100.0 * score)
+    };
     let mut text = format!(
         "relative RMS over the rows above {:.0} % of top speed, first/last {:.0} % and \
-         {:.0} ms either side of a speed jump excluded: {:.3} %",
+         {:.0} ms either side of a speed jump excluded: {value}",
         100.0 * SCORED_MIN_SPEED_FRACTION,
         100.0 * SCORED_EDGE_FRACTION,
         1e3 * JUMP_GUARD_S,
-        100.0 * score
     );
     if let Some(s) = speed {
         text.push_str(&format!(
