@@ -106,7 +106,9 @@ pub enum KnownFaultArg {
     Outer,
     /// Inner race: BPFI.
     Inner,
-    /// Rolling element striking both races: 2×BSF.
+    /// Rolling element striking both races: 2×BSF (its name in JSON,
+    /// `roller-both-races`, is accepted too).
+    #[value(alias = "roller-both-races")]
     Roller,
     /// Rolling element at its spin order BSF (the paper's literal roller rule).
     RollerSpin,

@@ -43,7 +43,7 @@ fn speed_writes_csv_json_and_report() {
     let csv = dir.path().join("speed.csv");
     let json = dir.path().join("speed.json");
     let report = dir.path().join("report");
-    Command::cargo_bin("axlebox")
+    let run = Command::cargo_bin("axlebox")
         .unwrap()
         .args(["speed", wav.to_str().unwrap(), "--bearing", "crh-axlebox"])
         .args(["--fit-degree", "1", "--out", csv.to_str().unwrap()])
@@ -56,6 +56,7 @@ fn speed_writes_csv_json_and_report() {
         .args(["--truth-csv", truth.to_str().unwrap()])
         .assert()
         .success();
+    let stdout = String::from_utf8(run.get_output().stdout.clone()).unwrap();
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("time_s,speed_rpm,confidence,fitted_rpm"));
@@ -73,6 +74,12 @@ fn speed_writes_csv_json_and_report() {
     let slope = coeffs[0].as_f64().unwrap();
     assert!((slope - 150.0).abs() < 1.5, "fitted slope {slope}");
     assert!(doc["comparison"]["rel_rms_error"].as_f64().unwrap() < 0.01);
+    // The summary line names the strongest family as the JSON does.
+    let family = doc["dominant_family"].as_str().unwrap();
+    assert!(
+        stdout.contains(&format!("strongest family {family}\n")),
+        "{stdout}"
+    );
     assert!(report.join("speed.png").exists());
 }
 

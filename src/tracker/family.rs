@@ -47,18 +47,24 @@ pub enum Family {
 
 impl std::fmt::Display for Family {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Family::Shaft => "shaft harmonics",
-            Family::ShaftEnvelope => "shaft harmonics of the envelope",
-            Family::Outer => "outer race (BPFO)",
-            Family::Inner => "inner race (BPFI)",
-            Family::RollerBothRaces => "rolling element (2×BSF)",
-            Family::RollerSpin => "rolling element spin (BSF)",
-        })
+        f.write_str(self.name())
     }
 }
 
 impl Family {
+    /// The name used in JSON, reports and `--known-fault` (its serde name;
+    /// the fault families' names are those of [`crate::bearing::FaultLine`]).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Family::Shaft => "shaft",
+            Family::ShaftEnvelope => "shaft-envelope",
+            Family::Outer => "outer",
+            Family::Inner => "inner",
+            Family::RollerBothRaces => "roller-both-races",
+            Family::RollerSpin => "roller-spin",
+        }
+    }
+
     /// The family's fundamental order.
     pub(crate) fn order(self, o: &CharacteristicOrders) -> f64 {
         match self {
@@ -139,4 +145,31 @@ pub(crate) fn max_order(orders: &CharacteristicOrders, source: Source) -> f64 {
         .filter(|f| f.source() == source)
         .map(|f| f.order(orders) * f.harmonics() as f64)
         .fold(0.0, f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bearing::FaultLine;
+
+    #[test]
+    fn names_are_the_serde_names() {
+        for f in Family::ALL {
+            let json = serde_json::to_string(&f).unwrap();
+            assert_eq!(json, format!("\"{}\"", f.name()));
+            assert_eq!(f.to_string(), f.name());
+        }
+    }
+
+    #[test]
+    fn fault_families_are_named_as_their_lines() {
+        for (line, family) in [
+            (FaultLine::Outer, Family::Outer),
+            (FaultLine::Inner, Family::Inner),
+            (FaultLine::RollerSpin, Family::RollerSpin),
+            (FaultLine::RollerBothRaces, Family::RollerBothRaces),
+        ] {
+            assert_eq!(line.name(), family.name());
+        }
+    }
 }
