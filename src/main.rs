@@ -1,5 +1,5 @@
 //! `axlebox`: the command-line front end. Each subcommand lives in
-//! `commands/`; argument definitions in `cli.rs`.
+//! `commands/`; argument definitions in `cli/`.
 
 mod alloc_tuning;
 mod cli;
