@@ -81,6 +81,7 @@ fn speed_writes_csv_json_and_report() {
         "{stdout}"
     );
     assert!(report.join("speed.png").exists());
+    assert!(report.join("confidence.png").exists());
 }
 
 #[test]

@@ -34,7 +34,9 @@ pub struct SpeedArgs {
     /// Write fit coefficients and summary statistics as JSON here.
     #[arg(long)]
     pub json: Option<PathBuf>,
-    /// Write a plot of the estimate (and reference) into this directory.
+    /// Write charts into this directory: `speed.png` (the estimate, its fit,
+    /// the reference, speed jumps, rows that are not confident) and
+    /// `confidence.png` (each row's confidence).
     #[arg(long)]
     pub report: Option<PathBuf>,
     /// Reference speed CSV (`time_s,speed_rpm`) to compare with.

@@ -7,13 +7,17 @@ use std::process::ExitCode;
 
 use axlebox::bearing::resolve_bearing;
 use axlebox::io::{read_recording, write_json, AtomicFile, ChannelSelector, ReadOptions};
+use axlebox::report::write_png;
 use axlebox::speed::{SpeedProfile, Tabulated};
-use axlebox::tracker::{plot::plot_track, tacho_speed, track, Family, SpeedTrack, TrackerOptions};
+use axlebox::tracker::chart::{confidence_png, speed_png, Reference};
+use axlebox::tracker::{tacho_speed, track, Family, SpeedTrack, TrackerOptions};
 
 use crate::cli::{KnownFaultArg, SpeedArgs, TrackerArgs};
 
-/// File name of the plot inside `--report DIR`.
-const REPORT_PLOT: &str = "speed.png";
+/// File names of the charts inside `--report DIR`: the speed, and the
+/// confidence of each row.
+const REPORT_SPEED_PNG: &str = "speed.png";
+const REPORT_CONFIDENCE_PNG: &str = "confidence.png";
 
 pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
     let bearing = resolve_bearing(&args.bearing)?;
@@ -56,10 +60,18 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
                 dir.display()
             ))
         })?;
-        let refpts = reference
-            .as_ref()
-            .map(|(kind, _, pts)| (pts.as_slice(), kind.as_str()));
-        plot_track(&est, refpts, &dir.join(REPORT_PLOT))?;
+        let reference = reference.as_ref().map(|(kind, _, pts)| Reference {
+            points: pts,
+            label: kind,
+        });
+        match speed_png(&est, reference)? {
+            Some(png) => write_png(&dir.join(REPORT_SPEED_PNG), &png)?,
+            None => eprintln!(
+                "axlebox speed: warning: no row has a speed estimate; {} not drawn",
+                REPORT_SPEED_PNG
+            ),
+        }
+        write_png(&dir.join(REPORT_CONFIDENCE_PNG), &confidence_png(&est)?)?;
     }
 
     for w in &est.warnings {

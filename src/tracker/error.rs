@@ -27,10 +27,4 @@ pub enum TrackerError {
     /// The tacho channel shows fewer than two pulses.
     #[error("tacho channel: found {edges} pulse edge(s); at least 2 are needed (is this the tacho channel, and does the shaft turn?)")]
     NoTachoPulses { edges: usize },
-    /// A plot could not be drawn or written.
-    #[error("{path}: cannot draw the speed plot: {message}")]
-    Plot {
-        path: std::path::PathBuf,
-        message: String,
-    },
 }

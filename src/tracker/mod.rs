@@ -29,6 +29,7 @@
 
 mod adaptive;
 mod angle;
+pub mod chart;
 mod comb;
 mod confidence;
 mod error;
@@ -40,7 +41,6 @@ mod jump;
 mod kurtosis;
 mod order_domain;
 mod pipeline;
-pub mod plot;
 mod refine;
 mod ridge;
 mod rows;
@@ -296,7 +296,7 @@ mod tests {
     use super::*;
 
     /// A track of `flags`, every other field a placeholder.
-    fn track_with(flags: Vec<RowFlag>) -> SpeedTrack {
+    pub(super) fn track_with(flags: Vec<RowFlag>) -> SpeedTrack {
         let n = flags.len();
         SpeedTrack {
             // Rows 5 ms apart, the tracker's default 200 rows/s.
