@@ -1,0 +1,5 @@
+//! Charts and report pages (`axlebox::report`).
+
+mod charts;
+mod html;
+mod inputs;
