@@ -118,7 +118,7 @@ fn main() -> std::process::ExitCode {
                                         " At the recording's own shaft line, {rpm:.1} rpm \
                                          (raw-spectrum peak within ±3 % of the stated rate), \
                                          the verdict is {} and the 1× error {:+.3} %: within \
-                                         the 1 % bound, which `tests/analyze_realdata.rs` \
+                                         the 1 % bound, which `tests/analysis/recordings.rs` \
                                          gates.",
                                         m.found().map_or("–", fault_name),
                                         100.0 * e

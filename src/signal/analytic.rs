@@ -3,7 +3,7 @@
 //! The analytic signal keeps the positive-frequency half of the spectrum,
 //! doubled; DC (and the Nyquist bin of an even length) kept once. This is
 //! the discrete definition of Marple (1999), the one `scipy.signal.hilbert`
-//! implements; checked against it in `tests/signal_golden.rs`.
+//! implements; checked against it in `tests/analysis/signal_golden.rs`.
 //!
 //! # References
 //! - S. L. Marple, *Computing the discrete-time "analytic" signal via FFT*,

@@ -7,7 +7,7 @@
 //! `firwin(numtaps, [lo, hi], pass_zero=False, fs=fs)`. Applying an
 //! odd-length symmetric filter and dropping its (L − 1)/2-sample delay is
 //! SciPy's `convolve(x, h, mode="same")`; both are checked against SciPy
-//! in `tests/signal_golden.rs`.
+//! in `tests/analysis/signal_golden.rs`.
 //!
 //! # References
 //! - A. V. Oppenheim, R. W. Schafer, *Discrete-Time Signal Processing*,
