@@ -138,8 +138,13 @@ impl ScoredRows {
 pub fn series_rel_rms(time_s: &[f64], rpm: &[f64], truth: &SpeedProfile, duration_s: f64) -> f64 {
     let true_rpm: Vec<f64> = time_s.iter().map(|&t| truth.speed_rpm(t)).collect();
     let rows = ScoredRows::new(&true_rpm, truth, duration_s);
+    rel_rms_over(&rows, time_s, rpm, &true_rpm)
+}
+
+/// √(Σ (x − y)² / Σ y²) over the rows `rows` scores where `x` is finite.
+fn rel_rms_over(rows: &ScoredRows, time_s: &[f64], rpm: &[f64], true_rpm: &[f64]) -> f64 {
     let (mut num, mut den) = (0.0, 0.0);
-    for ((&t, &x), &y) in time_s.iter().zip(rpm).zip(&true_rpm) {
+    for ((&t, &x), &y) in time_s.iter().zip(rpm).zip(true_rpm) {
         if rows.contains(t, y) && x.is_finite() {
             num += (x - y).powi(2);
             den += y * y;
@@ -166,7 +171,7 @@ pub fn score_track(track: &SpeedTrack, truth: &SpeedProfile, duration_s: f64) ->
         confident += usize::from(track.flags[i] == RowFlag::Confident);
         missing += usize::from(!track.speed_rpm[i].is_finite());
     }
-    let rel_rms = series_rel_rms(&track.time_s, &track.speed_rpm, truth, duration_s);
+    let rel_rms = rel_rms_over(&rows, &track.time_s, &track.speed_rpm, &true_rpm);
     let jumps_s = rows.jumps_s;
     let share = |n: usize| {
         if scored > 0 {
