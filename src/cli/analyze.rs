@@ -4,26 +4,15 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
+use super::RecordingArgs;
+
 use super::TrackerArgs;
 
 /// `axlebox analyze`
 #[derive(Debug, Args)]
 pub struct AnalyzeArgs {
-    /// Recording: .wav, .csv/.txt/.tsv or .mat.
-    pub input: PathBuf,
-    /// Channel: 0-based index or column name (default: the first).
-    #[arg(long)]
-    pub channel: Option<String>,
-    /// MAT-file variable, `name` or `struct.field`.
-    #[arg(long)]
-    pub var: Option<String>,
-    /// Sampling rate, Hz, for files that do not store one.
-    #[arg(long)]
-    pub fs_hz: Option<f64>,
-    /// Bearing preset (crh-axlebox, skf-6205, nice-mfpt, rexnord-za2115,
-    /// er16k) or a bearing TOML file.
-    #[arg(long)]
-    pub bearing: String,
+    #[command(flatten)]
+    pub recording: RecordingArgs,
     /// Constant shaft speed, rpm.
     #[arg(long, group = "speed", allow_hyphen_values = true)]
     pub speed_rpm: Option<f64>,

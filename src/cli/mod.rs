@@ -4,12 +4,14 @@
 use clap::{Parser, Subcommand};
 
 mod analyze;
+mod recording;
 mod replicate;
 mod simulate;
 mod speed;
 mod sweep;
 
 pub use analyze::{AnalyzeArgs, MethodArg, OrdersArgs};
+pub use recording::RecordingArgs;
 pub use replicate::ReplicateArgs;
 pub use simulate::{FaultArg, IntegratorArg, NoiseEnvelopeArg, SideArg, SimulateArgs, VariantArg};
 pub use speed::{KnownFaultArg, SpeedArgs, TrackerArgs};

@@ -4,24 +4,13 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
+use super::RecordingArgs;
+
 /// `axlebox speed`
 #[derive(Debug, Args)]
 pub struct SpeedArgs {
-    /// Recording: .wav, .csv/.txt/.tsv or .mat.
-    pub input: PathBuf,
-    /// Channel of the vibration (0-based index or column name).
-    #[arg(long)]
-    pub channel: Option<String>,
-    /// MAT-file variable (`X105_DE_time`, `bearing.gs`).
-    #[arg(long)]
-    pub var: Option<String>,
-    /// Sample rate, Hz, for files that do not store one.
-    #[arg(long)]
-    pub fs_hz: Option<f64>,
-    /// Bearing preset (crh-axlebox, skf-6205, nice-mfpt, rexnord-za2115,
-    /// er16k) or a bearing TOML file: its fault orders form the comb.
-    #[arg(long)]
-    pub bearing: String,
+    #[command(flatten)]
+    pub recording: RecordingArgs,
     #[command(flatten)]
     pub tracker: TrackerArgs,
     /// Fit a polynomial of this degree to the confident part (the paper

@@ -1,12 +1,13 @@
 //! `axlebox analyze`: order-ratio spectrum of a recording and a verdict.
 
+use super::read_options;
 use std::path::Path;
 use std::process::ExitCode;
 
 use axlebox::analysis::{analyze, spectrum_png, Analysis, AnalysisOptions};
 use axlebox::bearing::fault_name;
 use axlebox::bearing::{resolve_bearing, CharacteristicOrders};
-use axlebox::io::{read_recording, write_json, ChannelSelector, ReadOptions, Recording};
+use axlebox::io::{read_recording, write_json, Recording};
 use axlebox::report::write_png;
 use axlebox::signal::{AnalysisError, BandSelection, OrderMethod};
 use axlebox::speed::{SpeedProfile, SpeedSpec, Tabulated};
@@ -107,12 +108,8 @@ fn speed(
 /// a unit, be in rpm.
 fn speed_channel(args: &AnalyzeArgs, channel: &str) -> Result<SpeedProfile, axlebox::Error> {
     let rec = read_recording(
-        &args.input,
-        &ReadOptions {
-            channel: Some(ChannelSelector::parse(channel)),
-            var: args.var.clone(),
-            fs_hz: args.fs_hz,
-        },
+        &args.recording.input,
+        &read_options(&args.recording, Some(channel)),
     )?;
     if let Some(unit) = rec
         .unit
@@ -163,15 +160,8 @@ fn summary(a: &Analysis, speed: &Speed) -> String {
 }
 
 pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
-    let bearing = resolve_bearing(&args.bearing)?;
-    let rec = read_recording(
-        &args.input,
-        &ReadOptions {
-            channel: args.channel.as_deref().map(ChannelSelector::parse),
-            var: args.var.clone(),
-            fs_hz: args.fs_hz,
-        },
-    )?;
+    let bearing = resolve_bearing(&args.recording.bearing)?;
+    let rec = read_recording(&args.recording.input, &read_options(&args.recording, None))?;
     let orders = bearing.geometry.orders();
     let speed = speed(args, &rec, &orders)?;
     for w in &speed.warnings {
@@ -225,7 +215,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<ExitCode, axlebox::Error> {
     if let Some(dir) = &args.report {
         let png = dir.join(format!(
             "{}_order_spectrum.png",
-            Path::new(&args.input)
+            Path::new(&args.recording.input)
                 .file_stem()
                 .map_or("recording".into(), |s| s.to_string_lossy())
         ));

@@ -10,7 +10,9 @@ mod sweep;
 
 use std::process::ExitCode;
 
-use crate::cli::{Cli, Command};
+use axlebox::io::{ChannelSelector, ReadOptions};
+
+use crate::cli::{Cli, Command, RecordingArgs};
 
 pub use message::message;
 
@@ -23,5 +25,17 @@ pub fn run(cli: Cli) -> Result<ExitCode, axlebox::Error> {
         Command::Replicate(args) => replicate::run(&args),
         Command::Speed(args) => speed::run(&args),
         Command::Sweep(args) => sweep::run(&args),
+    }
+}
+
+/// How to read `--channel` (or `channel`, when given instead) of the
+/// recording the arguments name.
+fn read_options(recording: &RecordingArgs, channel: Option<&str>) -> ReadOptions {
+    ReadOptions {
+        channel: channel
+            .or(recording.channel.as_deref())
+            .map(ChannelSelector::parse),
+        var: recording.var.clone(),
+        fs_hz: recording.fs_hz,
     }
 }

@@ -1,12 +1,13 @@
 //! `axlebox speed`: shaft speed estimated from a vibration recording
 //! (tacholess), optionally checked against a tacho channel or a speed CSV.
 
+use super::read_options;
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
 use axlebox::bearing::resolve_bearing;
-use axlebox::io::{read_recording, write_json, AtomicFile, ChannelSelector, ReadOptions};
+use axlebox::io::{read_recording, write_json, AtomicFile};
 use axlebox::report::write_png;
 use axlebox::speed::{SpeedProfile, Tabulated};
 use axlebox::tracker::chart::{confidence_png, speed_png, Reference};
@@ -20,14 +21,9 @@ const REPORT_SPEED_PNG: &str = "speed.png";
 const REPORT_CONFIDENCE_PNG: &str = "confidence.png";
 
 pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
-    let bearing = resolve_bearing(&args.bearing)?;
+    let bearing = resolve_bearing(&args.recording.bearing)?;
     let orders = bearing.geometry.orders();
-    let read = ReadOptions {
-        channel: args.channel.as_deref().map(ChannelSelector::parse),
-        var: args.var.clone(),
-        fs_hz: args.fs_hz,
-    };
-    let rec = read_recording(&args.input, &read)?;
+    let rec = read_recording(&args.recording.input, &read_options(&args.recording, None))?;
     let opts = TrackerOptions {
         fit_degree: args.fit_degree,
         ..tracker_options(&args.tracker)
@@ -35,7 +31,7 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
     let est = track(&rec.samples, rec.fs_hz, &orders, &opts)?;
 
     // A reference to check the estimate against: tacho channel or CSV.
-    let reference = reference_curve(args, &read)?;
+    let reference = reference_curve(args)?;
     let comparison = reference
         .as_ref()
         .map(|(kind, profile, pts)| compare(&est, profile, kind, pts.len()));
@@ -117,16 +113,10 @@ pub fn run(args: &SpeedArgs) -> Result<ExitCode, axlebox::Error> {
 type ReferenceCurve = (String, SpeedProfile, Vec<(f64, f64)>);
 
 /// The reference speed, if any was given.
-fn reference_curve(
-    args: &SpeedArgs,
-    read: &ReadOptions,
-) -> Result<Option<ReferenceCurve>, axlebox::Error> {
+fn reference_curve(args: &SpeedArgs) -> Result<Option<ReferenceCurve>, axlebox::Error> {
     if let Some(channel) = &args.tacho_channel {
-        let tacho_read = ReadOptions {
-            channel: Some(ChannelSelector::parse(channel)),
-            ..read.clone()
-        };
-        let rec = read_recording(&args.input, &tacho_read)?;
+        let tacho_read = read_options(&args.recording, Some(channel));
+        let rec = read_recording(&args.recording.input, &tacho_read)?;
         let tacho = tacho_speed(&rec.samples, rec.fs_hz, args.pulses_per_rev)?;
         let pts = tacho
             .time_s
@@ -288,7 +278,7 @@ impl<'a> Summary<'a> {
         };
         Self {
             source: "estimated",
-            input: args.input.display().to_string(),
+            input: args.recording.input.display().to_string(),
             channel,
             fs_hz,
             bearing,
