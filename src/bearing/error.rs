@@ -9,16 +9,10 @@ pub enum BearingError {
     /// `--bearing` was neither a preset name nor an existing file.
     #[error("unknown bearing `{name}`: not a preset ({known}) and no such file")]
     Unknown { name: String, known: String },
-    /// The bearing file could not be read.
-    #[error("{path}: cannot read bearing file: {source}")]
-    Read {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
-    /// The bearing file is not valid TOML of the expected shape.
-    #[error("{path}: {message}")]
-    Parse { path: PathBuf, message: String },
+    /// The bearing file could not be read or is not valid TOML of the
+    /// expected shape.
+    #[error(transparent)]
+    File(#[from] crate::io::InputFileError),
     /// A value in the bearing file breaks a rule; the path names the file.
     #[error("{path}: {source}")]
     InFile {

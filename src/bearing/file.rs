@@ -161,14 +161,8 @@ impl BearingFile {
 
 /// Reads and parses a bearing file; errors name the file, line and key.
 pub fn load_bearing_file(path: &Path) -> Result<BearingFile, BearingError> {
-    let text = std::fs::read_to_string(path).map_err(|source| BearingError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let mut file: BearingFile = toml::from_str(&text).map_err(|e| BearingError::Parse {
-        path: path.to_path_buf(),
-        message: crate::toml_error_message(&text, &e),
-    })?;
+    let text = crate::io::read_text(path, "bearing file")?;
+    let mut file: BearingFile = crate::io::parse_toml(path, &text)?;
     file.path = path.to_path_buf();
     Ok(file)
 }

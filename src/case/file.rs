@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use super::{CaseError, Check, SpeedSources};
+use crate::io::{parse_toml, read_text};
 use crate::model::Variant;
 use crate::signal::OrderMethod;
 use crate::simulation::SimulationSpec;
@@ -216,14 +217,8 @@ impl Case {
 
 /// Reads, parses and checks a case file.
 pub fn load_case(path: &Path) -> Result<Case, CaseError> {
-    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let mut case: Case = toml::from_str(&text).map_err(|e| CaseError::Parse {
-        path: path.to_path_buf(),
-        message: crate::toml_error_message(&text, &e),
-    })?;
+    let text = read_text(path, "case file")?;
+    let mut case: Case = parse_toml(path, &text)?;
     case.path = path.to_path_buf();
     super::rules::check(&case, path)?;
     Ok(case)

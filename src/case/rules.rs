@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use super::{Case, CaseError, Check, LineCheck};
+use crate::io::InputFileError;
 
 /// A search window must be at least this many times its bound on each
 /// side: a window no wider than the bound cannot hold a failing value, so
@@ -35,11 +36,8 @@ fn line_label(line: &LineCheck) -> String {
 
 /// Checks `case` (read from `path`) against every rule of the format.
 pub(super) fn check(case: &Case, path: &Path) -> Result<(), CaseError> {
-    let invalid = |key: String, rule: String| CaseError::Invalid {
-        path: path.to_path_buf(),
-        key,
-        rule,
-    };
+    let invalid =
+        |key: String, rule: String| CaseError::from(InputFileError::invalid(path, key, rule));
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
     if case.id != stem {
         return Err(invalid(

@@ -5,7 +5,7 @@
 //! named by its [`ReadOptions`](super::ReadOptions) field (`fs_hz`, `var`,
 //! `channel`); the binary names the flag that sets it.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Why [`read_recording`](super::read_recording) or
 /// [`list_channels`](super::list_channels) failed.
@@ -181,4 +181,46 @@ pub enum WriteError {
         #[source]
         source: serde_json::Error,
     },
+}
+
+/// Why a case, sweep or bearing file or a speed table could not be used:
+/// the failures every input file shares. Each file's own error wraps it, so
+/// that the message is said once for all of them.
+#[derive(Debug, thiserror::Error)]
+pub enum InputFileError {
+    /// The file could not be read; `what` names its kind ("case file").
+    #[error("{path}: cannot read {what}: {source}")]
+    Read {
+        path: PathBuf,
+        what: &'static str,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Not valid TOML of the file's shape (the message names line and key).
+    #[error("{path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    /// A value breaks a rule of the format; `key` is the file's key.
+    #[error("{path}: `{key}` {rule}")]
+    Invalid {
+        path: PathBuf,
+        key: String,
+        rule: String,
+    },
+}
+
+impl InputFileError {
+    /// Turns the I/O error of reading `path` into [`InputFileError::Read`].
+    pub fn read(path: &Path, what: &'static str) -> impl FnOnce(std::io::Error) -> Self {
+        let path = path.to_path_buf();
+        move |source| InputFileError::Read { path, what, source }
+    }
+
+    /// [`InputFileError::Invalid`] for `key` of the file at `path`.
+    pub fn invalid(path: &Path, key: impl Into<String>, rule: impl Into<String>) -> Self {
+        InputFileError::Invalid {
+            path: path.to_path_buf(),
+            key: key.into(),
+            rule: rule.into(),
+        }
+    }
 }

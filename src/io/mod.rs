@@ -15,12 +15,14 @@ mod error;
 mod mat;
 mod recording;
 mod time_axis;
+mod toml_in;
 mod wav;
 mod wav_sink;
 
 pub use atomic::{AtomicFile, WRITEBACK_CHUNK_BYTES};
 pub use csv_sink::{write_json, CsvColumn, CsvSink};
-pub use error::{RecordingError, WriteError};
+pub use error::{InputFileError, RecordingError, WriteError};
 pub use recording::{list_channels, read_recording, ChannelSelector, ReadOptions, Recording};
 pub use time_axis::{TIME_RATE_REL_TOL, TIME_STEP_REL_TOL};
+pub use toml_in::{parse_toml, read_text};
 pub use wav_sink::WavSink;

@@ -7,7 +7,7 @@ use super::outcome::CaseOutcome;
 use super::runner::{run_all, RunOptions};
 use super::ReplicationError;
 use crate::case::{list_cases, load_case, Case, CaseError, CheckKind};
-use crate::io::write_json;
+use crate::io::{write_json, InputFileError};
 use crate::reference::paper_values;
 
 /// `summary.json`.
@@ -105,12 +105,9 @@ pub fn select_cases(dir: &Path, name: &str) -> Result<Vec<Case>, ReplicationErro
             if !cases.iter().any(|c| c.id == dep) {
                 let path = dir.join(format!("{dep}.toml"));
                 if !path.exists() {
-                    return Err(CaseError::Invalid {
-                        path: cases[i].path.clone(),
-                        key: "checks".into(),
-                        rule: format!("refers to case `{dep}`, which does not exist"),
-                    }
-                    .into());
+                    let rule = format!("refers to case `{dep}`, which does not exist");
+                    let e = InputFileError::invalid(&cases[i].path, "checks", rule);
+                    return Err(CaseError::from(e).into());
                 }
                 cases.push(load_case(&path)?);
             }

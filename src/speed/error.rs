@@ -13,12 +13,8 @@ pub enum SpeedError {
     #[error("speed `{text}`: {rule}")]
     Spec { text: String, rule: String },
     /// The speed table could not be read.
-    #[error("{path}: cannot read speed table: {source}")]
-    Read {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    File(#[from] crate::io::InputFileError),
     /// A row of the speed table breaks a rule.
     #[error("{path}: line {line}: {rule}")]
     Table {

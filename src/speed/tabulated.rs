@@ -10,6 +10,7 @@
 use std::path::Path;
 
 use super::SpeedError;
+use crate::io::InputFileError;
 
 /// Rows per second of a table built from a speed channel
 /// ([`Tabulated::from_channel`]): a 2000 rpm shaft turns 12° in one, and a
@@ -89,10 +90,7 @@ impl Tabulated {
             line,
             rule,
         };
-        let file = std::fs::File::open(path).map_err(|source| SpeedError::Read {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let file = std::fs::File::open(path).map_err(InputFileError::read(path, "speed table"))?;
         let mut reader = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
             .from_reader(file);

@@ -7,23 +7,10 @@ use std::path::PathBuf;
 /// Why a sweep could not be planned, run or merged.
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
-    /// The sweep file could not be read.
-    #[error("{path}: cannot read sweep file: {source}")]
-    Read {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
-    /// Not valid TOML of the sweep shape (the message names line and key).
-    #[error("{path}: {message}")]
-    Parse { path: PathBuf, message: String },
-    /// A value of the sweep file breaks a rule.
-    #[error("{path}: `{key}` {rule}")]
-    Invalid {
-        path: PathBuf,
-        key: String,
-        rule: String,
-    },
+    /// The sweep file could not be read, is not valid TOML of the sweep
+    /// shape (the message names line and key), or a value breaks a rule.
+    #[error(transparent)]
+    File(#[from] crate::io::InputFileError),
     /// A choice of what to run or draw (`shard`, `task`, `jobs`, the map
     /// axes `x` and `y`) the sweep refuses; `field` names the option.
     #[error("{field} {value}: {rule}")]

@@ -23,6 +23,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::io::{parse_toml, read_text, InputFileError};
 use crate::simulation::SimulationSpec;
 use crate::speed::SpeedSpec;
 
@@ -73,14 +74,8 @@ pub struct Sweep {
 
 /// Reads, parses and checks a sweep file.
 pub fn load_sweep(path: &Path) -> Result<Sweep, SweepError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let file: SweepFile = toml::from_str(&text).map_err(|e| SweepError::Parse {
-        path: path.to_path_buf(),
-        message: crate::toml_error_message(&text, &e),
-    })?;
+    let text = read_text(path, "sweep file")?;
+    let file: SweepFile = parse_toml(path, &text)?;
     // A NaN or an infinity can never run, and would not survive the JSON
     // the output directory keeps the sweep in.
     if let Some((key, v)) = text
@@ -88,19 +83,13 @@ pub fn load_sweep(path: &Path) -> Result<Sweep, SweepError> {
         .ok()
         .and_then(|t| non_finite(&toml::Value::Table(t), String::new()))
     {
-        return Err(SweepError::Invalid {
-            path: path.to_path_buf(),
-            key,
-            rule: format!("is {v}; every number of a sweep file must be finite"),
-        });
+        let rule = format!("is {v}; every number of a sweep file must be finite");
+        return Err(InputFileError::invalid(path, key, rule).into());
     }
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
     if file.id != stem {
-        return Err(SweepError::Invalid {
-            path: path.to_path_buf(),
-            key: "id".into(),
-            rule: format!("is `{}` but the file is `{stem}.toml`", file.id),
-        });
+        let rule = format!("is `{}` but the file is `{stem}.toml`", file.id);
+        return Err(InputFileError::invalid(path, "id", rule).into());
     }
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
@@ -137,10 +126,8 @@ impl Sweep {
         path: &Path,
         source_dir: Option<PathBuf>,
     ) -> Result<Self, SweepError> {
-        let invalid = |(key, rule): (String, String)| SweepError::Invalid {
-            path: path.to_path_buf(),
-            key,
-            rule,
+        let invalid = |(key, rule): (String, String)| {
+            SweepError::from(InputFileError::invalid(path, key, rule))
         };
         let id_ok = !file.id.is_empty()
             && file

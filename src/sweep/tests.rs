@@ -20,11 +20,12 @@ seed = 11
 "#;
 
 fn sweep(extra: &str) -> Result<Sweep, SweepError> {
-    let file: SweepFile =
-        toml::from_str(&format!("{BASE}{extra}")).map_err(|e| SweepError::Parse {
+    let file: SweepFile = toml::from_str(&format!("{BASE}{extra}")).map_err(|e| {
+        SweepError::from(crate::io::InputFileError::Parse {
             path: "t.toml".into(),
             message: e.message().to_string(),
-        })?;
+        })
+    })?;
     Sweep::new(file, Path::new("t.toml"), None)
 }
 
