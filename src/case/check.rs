@@ -153,30 +153,28 @@ fn first_harmonic() -> u32 {
 }
 
 impl Check {
+    /// The two fields every check has: gated or claim, and the model
+    /// variant whose runs it reads.
+    fn kind_and_variant(&self) -> (CheckKind, Variant) {
+        match self {
+            Check::Order(line) | Check::Absent(line) => (line.kind, line.variant),
+            Check::BeatsControl { kind, variant, .. }
+            | Check::AboveOther { kind, variant, .. }
+            | Check::GrowsWithSize { kind, variant, .. }
+            | Check::Diagnosis { kind, variant, .. }
+            | Check::SpeedEstimate { kind, variant, .. }
+            | Check::SpeedFit { kind, variant, .. } => (*kind, *variant),
+        }
+    }
+
     /// Gated or claim.
     pub fn kind(&self) -> CheckKind {
-        match self {
-            Check::Order(line) | Check::Absent(line) => line.kind,
-            Check::BeatsControl { kind, .. }
-            | Check::AboveOther { kind, .. }
-            | Check::GrowsWithSize { kind, .. }
-            | Check::Diagnosis { kind, .. }
-            | Check::SpeedEstimate { kind, .. }
-            | Check::SpeedFit { kind, .. } => *kind,
-        }
+        self.kind_and_variant().0
     }
 
     /// The model variant whose runs the check reads.
     pub fn variant(&self) -> Variant {
-        match self {
-            Check::Order(line) | Check::Absent(line) => line.variant,
-            Check::BeatsControl { variant, .. }
-            | Check::AboveOther { variant, .. }
-            | Check::GrowsWithSize { variant, .. }
-            | Check::Diagnosis { variant, .. }
-            | Check::SpeedEstimate { variant, .. }
-            | Check::SpeedFit { variant, .. } => *variant,
-        }
+        self.kind_and_variant().1
     }
 
     /// The speed source the check names, if it names one.

@@ -17,79 +17,65 @@ use axlebox::speed::SpeedSpec;
 
 use crate::cli::{FaultArg, IntegratorArg, NoiseEnvelopeArg, SideArg, SimulateArgs, VariantArg};
 
-/// Defaults of a bare `axlebox simulate`: the paper's Sec. 3.3 outer-fault run.
-fn default_spec() -> SimulationSpec {
-    SimulationSpec {
-        bearing: "crh-axlebox".into(),
-        variant: Variant::Paper,
-        fault: Some(Family::Outer),
-        fault_size_mm: 1.0,
-        fault_bearing: Side::Right,
-        fault_angle_deg: None,
-        speed: SpeedSpec::Eq25,
-        duration_s: 7.5,
-        fs_hz: axlebox::simulation::PAPER_FS_HZ,
-        integrator: default_integrator(),
-        noise: None,
-        seed: 0,
-    }
-}
-
 fn spec_from_args(args: &SimulateArgs) -> Result<SimulationSpec, axlebox::Error> {
     let mut spec = match &args.case {
         Some(path) => load_case(path)?.simulation,
-        None => default_spec(),
+        // A bare `axlebox simulate` is the paper's Sec. 3.3 outer-fault run.
+        None => SimulationSpec::default(),
     };
-    if let Some(b) = &args.bearing {
-        spec.bearing = b.clone();
-    }
-    if let Some(f) = args.fault {
-        spec.fault = match f {
-            FaultArg::None => None,
-            FaultArg::Outer => Some(Family::Outer),
-            FaultArg::Inner => Some(Family::Inner),
-            FaultArg::Roller => Some(Family::Roller),
-        };
-    }
-    if let Some(s) = args.fault_size_mm {
-        spec.fault_size_mm = s;
-    }
-    if let Some(side) = args.fault_bearing {
-        spec.fault_bearing = match side {
-            SideArg::Right => Side::Right,
-            SideArg::Left => Side::Left,
-        };
-    }
-    if args.fault_angle_deg.is_some() {
-        spec.fault_angle_deg = args.fault_angle_deg;
-    }
+    override_with(&mut spec.bearing, args.bearing.clone());
+    override_with(&mut spec.fault, args.fault.map(fault_family));
+    override_with(&mut spec.fault_size_mm, args.fault_size_mm);
+    override_with(&mut spec.fault_bearing, args.fault_bearing.map(side));
+    override_with(&mut spec.fault_angle_deg, args.fault_angle_deg.map(Some));
     if let Some(text) = &args.speed {
         spec.speed = SpeedSpec::parse(text)?;
     }
-    if let Some(d) = args.duration_s {
-        spec.duration_s = d;
-    }
-    if let Some(fs) = args.fs_hz {
-        spec.fs_hz = fs;
-    }
-    if let Some(v) = args.variant {
-        spec.variant = match v {
-            VariantArg::Paper => Variant::Paper,
-            VariantArg::Consistent => Variant::Consistent,
-        };
-    }
+    override_with(&mut spec.duration_s, args.duration_s);
+    override_with(&mut spec.fs_hz, args.fs_hz);
+    override_with(&mut spec.variant, args.variant.map(variant));
     spec.integrator = integrator_from_args(args, spec.integrator)?;
-    if let Some(snr_db) = args.snr_db {
-        let envelope = match args.noise_envelope {
-            Some(NoiseEnvelopeArg::Constant) => NoiseEnvelope::Constant,
-            Some(NoiseEnvelopeArg::FollowsSpeed) | None => NoiseEnvelope::FollowsSpeed,
-        };
-        spec.noise = Some(NoiseSpec { snr_db, envelope });
-    }
-    if let Some(seed) = args.seed {
-        spec.seed = seed;
-    }
+    let envelope = match args.noise_envelope {
+        Some(NoiseEnvelopeArg::Constant) => NoiseEnvelope::Constant,
+        Some(NoiseEnvelopeArg::FollowsSpeed) | None => NoiseEnvelope::FollowsSpeed,
+    };
+    let noise = args
+        .snr_db
+        .map(|snr_db| Some(NoiseSpec { snr_db, envelope }));
+    override_with(&mut spec.noise, noise);
+    override_with(&mut spec.seed, args.seed);
     Ok(spec)
+}
+
+/// Sets `slot` to the flag's value where the flag was given; the case's or
+/// the default value stays otherwise.
+fn override_with<T>(slot: &mut T, flag: Option<T>) {
+    if let Some(value) = flag {
+        *slot = value;
+    }
+}
+
+fn fault_family(fault: FaultArg) -> Option<Family> {
+    match fault {
+        FaultArg::None => None,
+        FaultArg::Outer => Some(Family::Outer),
+        FaultArg::Inner => Some(Family::Inner),
+        FaultArg::Roller => Some(Family::Roller),
+    }
+}
+
+fn side(side: SideArg) -> Side {
+    match side {
+        SideArg::Right => Side::Right,
+        SideArg::Left => Side::Left,
+    }
+}
+
+fn variant(variant: VariantArg) -> Variant {
+    match variant {
+        VariantArg::Paper => Variant::Paper,
+        VariantArg::Consistent => Variant::Consistent,
+    }
 }
 
 /// The run's integrator: `--integrator` picks the method (with its
@@ -118,20 +104,14 @@ fn integrator_from_args(args: &SimulateArgs, from_case: Method) -> Result<Method
                 };
                 return Err(misplaced(flag, "dopri5", "rk4"));
             }
-            if let Some(step) = args.step_s {
-                *step_s = step;
-            }
+            override_with(step_s, args.step_s);
         }
         Method::DormandPrince { rtol, atol, .. } => {
             if args.step_s.is_some() {
                 return Err(misplaced("--step-s", "rk4", "dopri5"));
             }
-            if let Some(r) = args.rtol {
-                *rtol = r;
-            }
-            if let Some(a) = args.atol {
-                *atol = Atol::Scalar(a);
-            }
+            override_with(rtol, args.rtol);
+            override_with(atol, args.atol.map(Atol::Scalar));
         }
     }
     Ok(method)

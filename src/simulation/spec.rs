@@ -109,6 +109,29 @@ impl SimulationSpec {
     }
 }
 
+/// A bare request: the paper's Sec. 3.3 run, an outer-ring fault of
+/// L0 = 1 mm on the right bearing under the Eq. 25 profile for 7.5 s at
+/// the paper's 512 kHz, without noise, integrated by
+/// [`default_integrator`].
+impl Default for SimulationSpec {
+    fn default() -> Self {
+        SimulationSpec {
+            bearing: "crh-axlebox".into(),
+            variant: Variant::Paper,
+            fault: Some(Family::Outer),
+            fault_size_mm: default_fault_size_mm(),
+            fault_bearing: Side::Right,
+            fault_angle_deg: None,
+            speed: SpeedSpec::Eq25,
+            duration_s: 7.5,
+            fs_hz: default_fs_hz(),
+            integrator: default_integrator(),
+            noise: None,
+            seed: 0,
+        }
+    }
+}
+
 fn default_fault_size_mm() -> f64 {
     1.0
 }

@@ -176,12 +176,6 @@ mod tests {
 
     fn spec() -> SimulationSpec {
         SimulationSpec {
-            bearing: "crh-axlebox".into(),
-            variant: Variant::Paper,
-            fault: Some(Family::Outer),
-            fault_size_mm: 1.0,
-            fault_bearing: Side::Right,
-            fault_angle_deg: None,
             speed: SpeedSpec::Polynomial {
                 coefficients_rpm: vec![500.0, 1500.0],
                 below_zero: BelowZero::Reject,
@@ -194,6 +188,7 @@ mod tests {
                 envelope: NoiseEnvelope::FollowsSpeed,
             }),
             seed: 99,
+            ..SimulationSpec::default()
         }
     }
 
