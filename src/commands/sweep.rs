@@ -2,6 +2,7 @@
 
 use std::fmt::Write as _;
 use std::io::Write as _;
+use std::path::Path;
 use std::process::ExitCode;
 
 use serde_json::json;
@@ -225,11 +226,22 @@ fn run_line(sweep: &Sweep, selection: &Selection, s: &RunSummary) -> String {
     line
 }
 
-fn depth(verify: bool) -> Depth {
-    if verify {
-        Depth::Checksum
+/// The output directory `dir`, its sweep and the state of every task;
+/// `verify` hashes every WAV against its JSON.
+fn open_scanned(dir: &Path, verify: bool) -> Result<(Layout, Sweep, Status), axlebox::Error> {
+    let (layout, sweep) = Layout::open(dir)?;
+    let depth = if verify { Depth::Checksum } else { Depth::Size };
+    let st = scan(&layout, &sweep, depth)?;
+    Ok((layout, sweep, st))
+}
+
+/// What `status` and `merge` exit with: 0 only when every task has its
+/// record.
+fn completeness(st: &Status) -> ExitCode {
+    if st.complete() {
+        ExitCode::SUCCESS
     } else {
-        Depth::Size
+        ExitCode::from(1)
     }
 }
 
@@ -252,8 +264,7 @@ fn counts_line(sweep: &Sweep, st: &Status) -> String {
 }
 
 fn status(args: &SweepStatusArgs) -> Result<ExitCode, axlebox::Error> {
-    let (layout, sweep) = Layout::open(&args.dir)?;
-    let st = scan(&layout, &sweep, depth(args.verify))?;
+    let (_, sweep, st) = open_scanned(&args.dir, args.verify)?;
     let mut out = String::new();
     if args.json {
         let tasks: Vec<_> = sweep
@@ -307,16 +318,11 @@ fn status(args: &SweepStatusArgs) -> Result<ExitCode, axlebox::Error> {
         }
     }
     emit(&out)?;
-    Ok(if st.complete() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(completeness(&st))
 }
 
 fn merge_dir(args: &SweepMergeArgs) -> Result<ExitCode, axlebox::Error> {
-    let (layout, sweep) = Layout::open(&args.dir)?;
-    let st = scan(&layout, &sweep, depth(args.verify))?;
+    let (layout, sweep, st) = open_scanned(&args.dir, args.verify)?;
     let (rows, timings) = merge(&layout, &sweep, &st)?;
     println!("{}", counts_line(&sweep, &st));
     println!(
@@ -324,11 +330,7 @@ fn merge_dir(args: &SweepMergeArgs) -> Result<ExitCode, axlebox::Error> {
         layout.manifest().display(),
         layout.timings().display()
     );
-    Ok(if st.complete() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(completeness(&st))
 }
 
 fn report(args: &SweepReportArgs) -> Result<ExitCode, axlebox::Error> {
