@@ -6,6 +6,8 @@ pub mod case;
 pub mod diagnosis;
 mod error;
 pub mod io;
+#[cfg(test)]
+mod labels;
 pub mod model;
 pub mod reference;
 pub mod replication;

@@ -219,19 +219,10 @@ mod tests {
     }
 
     #[test]
-    fn names_are_the_serde_names() {
+    fn a_name_reads_back_and_is_the_display() {
         for f in Family::ALL {
-            assert_eq!(serde_json::to_value(f).unwrap(), f.name());
             assert_eq!(Family::from_name(f.name()), Some(f));
             assert_eq!(f.to_string(), f.name());
-        }
-        for line in [
-            FaultLine::Outer,
-            FaultLine::Inner,
-            FaultLine::RollerSpin,
-            FaultLine::RollerBothRaces,
-        ] {
-            assert_eq!(serde_json::to_value(line).unwrap(), line.name());
         }
     }
 

@@ -195,20 +195,3 @@ impl Check {
         }
     }
 }
-
-#[cfg(test)]
-mod names {
-    use super::Metric;
-
-    #[test]
-    fn names_are_the_serde_names() {
-        for v in [
-            Metric::Acsf,
-            Metric::SnrDb,
-            Metric::PeakAccel,
-            Metric::RmsAccel,
-        ] {
-            assert_eq!(serde_json::to_value(v).unwrap(), v.name());
-        }
-    }
-}

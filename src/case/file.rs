@@ -283,9 +283,6 @@ mod tests {
 
     #[test]
     fn kind_is_a_typed_field_named_as_written() {
-        for k in [CaseKind::Simulation, CaseKind::Experiment, CaseKind::Other] {
-            assert_eq!(serde_json::to_value(k).unwrap(), k.name());
-        }
         let dir = tempfile::tempdir().unwrap();
         let src = std::fs::read_to_string(cases_dir().join("eq25-outer.toml")).unwrap();
         assert!(src.contains("\nkind = \"simulation\"\n"));

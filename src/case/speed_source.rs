@@ -119,13 +119,6 @@ mod tests {
     }
 
     #[test]
-    fn names_are_the_serde_names() {
-        for s in [SpeedSource::True, SpeedSource::Estimated] {
-            assert_eq!(serde_json::to_value(s).unwrap(), s.name());
-        }
-    }
-
-    #[test]
     fn one_source_or_a_list_round_trips() {
         let one = parse("speed = \"true\"").unwrap();
         assert_eq!(one, SpeedSources::one(SpeedSource::True));

@@ -273,20 +273,3 @@ pub(super) fn measure(
     };
     (peak, window)
 }
-
-#[cfg(test)]
-mod names {
-    use super::Explanation;
-
-    #[test]
-    fn names_are_the_serde_names() {
-        for v in [
-            Explanation::Shaft,
-            Explanation::Outer,
-            Explanation::Inner,
-            Explanation::Roller,
-        ] {
-            assert_eq!(serde_json::to_value(v).unwrap(), v.name());
-        }
-    }
-}
