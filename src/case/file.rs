@@ -8,11 +8,13 @@ use crate::model::Variant;
 use crate::signal::OrderMethod;
 use crate::simulation::SimulationSpec;
 
-/// A simulated channel to analyse.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+/// A simulated channel to analyse (the right outer ring's vertical
+/// acceleration where a file does not say).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum AnalysedChannel {
     /// Right bearing, outer ring, vertical acceleration.
+    #[default]
     RightOuterY,
     /// Right bearing, outer ring, horizontal acceleration.
     RightOuterX,
@@ -35,11 +37,12 @@ impl AnalysedChannel {
     }
 }
 
-/// What to do after the first analysis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+/// What to do after the first analysis (nothing where a file does not say).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Refit {
     /// Nothing.
+    #[default]
     None,
     /// The paper's loop (Sec. 4.2): fit a polynomial to the estimated speed,
     /// re-simulate with it, and check the orders again.
@@ -51,13 +54,13 @@ pub enum Refit {
 #[serde(deny_unknown_fields)]
 pub struct AnalysisSpec {
     /// Channel analysed (default: right outer ring, vertical).
-    #[serde(default = "default_channel")]
+    #[serde(default)]
     pub channel: AnalysedChannel,
     /// Speed source, or several (`["true", "estimated"]`): each run is then
     /// analysed once per source, from one simulation.
     pub speed: SpeedSources,
     /// Spectrum method (default computed order tracking).
-    #[serde(default = "default_method")]
+    #[serde(default)]
     pub method: OrderMethod,
     /// Fixed demodulation band, Hz (default: chosen by the kurtogram).
     #[serde(default)]
@@ -66,7 +69,7 @@ pub struct AnalysisSpec {
     #[serde(default)]
     pub fit_degree: Option<usize>,
     /// The paper's re-simulation loop.
-    #[serde(default = "default_refit")]
+    #[serde(default)]
     pub refit: Refit,
     /// Half-width of the order and absence checks' search windows,
     /// relative to k × theory (a check's own `window` overrides it).
@@ -94,16 +97,6 @@ pub struct HealthyControl {
     /// How far above the control's band level a fault must be, dB
     /// (20·log10 of the RMS ratio).
     pub margin_db: f64,
-}
-
-fn default_channel() -> AnalysedChannel {
-    AnalysedChannel::RightOuterY
-}
-fn default_method() -> OrderMethod {
-    OrderMethod::ComputedOrderTracking
-}
-fn default_refit() -> Refit {
-    Refit::None
 }
 
 /// The optional `[sweep]` table: one run per variant × fault size.

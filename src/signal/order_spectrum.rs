@@ -10,12 +10,14 @@ use rustfft::num_complex::Complex;
 
 use super::fft::Planner;
 
-/// Which order-spectrum method produced a result.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+/// Which order-spectrum method produced a result (computed order tracking
+/// where a file does not say).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum OrderMethod {
     /// Computed order tracking: the squared envelope resampled on a
     /// uniform angle grid, then an FFT.
+    #[default]
     ComputedOrderTracking,
     /// Eqs. 20–21: short-time spectra at uniform angle steps, a Fourier
     /// transform over angle, integrated over the band (Abboud et al. 2016).

@@ -66,10 +66,10 @@ pub struct SweepAnalysis {
     #[serde(default = "default_known_fault")]
     pub known_fault: KnownFault,
     /// The channel analysed (default `right-outer-y`).
-    #[serde(default = "default_channel")]
+    #[serde(default)]
     pub channel: AnalysedChannel,
     /// Order-spectrum method (default `computed-order-tracking`).
-    #[serde(default = "default_method")]
+    #[serde(default)]
     pub method: OrderMethod,
     /// Fixed demodulation band, Hz (default: the fast kurtogram's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -93,12 +93,6 @@ fn default_orders() -> OrdersRun {
 }
 fn default_known_fault() -> KnownFault {
     KnownFault::Label
-}
-fn default_channel() -> AnalysedChannel {
-    AnalysedChannel::RightOuterY
-}
-fn default_method() -> OrderMethod {
-    OrderMethod::ComputedOrderTracking
 }
 
 impl SweepAnalysis {
