@@ -1,4 +1,5 @@
-//! Why a recording could not be read, or an output could not be written.
+//! Why a recording or an input file could not be read, or an output could
+//! not be written.
 //!
 //! Every message is one line that names the file, where in it (line, column,
 //! sample index or variable) and the rule that was broken. An option is

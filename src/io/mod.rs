@@ -2,7 +2,9 @@
 //!
 //! [`read_recording`] reads one channel of a WAV, delimited-text or MAT
 //! file into a [`Recording`] (samples in the file's units, sample rate in
-//! Hz); [`list_channels`] says what can be chosen.
+//! Hz); [`list_channels`] says what can be chosen. [`read_text`] and
+//! [`parse_toml`] read the TOML input files (case, sweep and bearing
+//! files), failing with an [`InputFileError`].
 //!
 //! Writers ([`AtomicFile`], [`WavSink`], [`CsvSink`], [`write_json`]) never
 //! leave a half-written file: data goes to a temporary file in the target's
