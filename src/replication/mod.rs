@@ -19,10 +19,10 @@ pub use error::ReplicationError;
 pub use level::{apply_level_gates, LevelSpectrum};
 pub use outcome::{
     CaseOutcome, CheckOutcome, LevelGate, RunOutcome, RunRole, SourcedAnalysis, SpeedComparison,
-    Unanalysed,
+    SummaryCheck, Unanalysed,
 };
 pub use pages::write_pages;
 pub use rank::spearman;
 pub use runner::{analysis_options, run_all, simulate_channel, Progress, RunOptions};
 pub use speed::{estimate_speed, EstimatedSpeed};
-pub use summary::{replicate, select_cases, Summary, SummaryCase, SummaryCheck};
+pub use summary::{replicate, select_cases, Summary, SummaryCase};

@@ -232,9 +232,21 @@ impl RunOutcome {
     }
 }
 
-/// The result of one check (one row of the report's table).
+/// The result of one check (one row of the report's table): its figures
+/// and verdict, as `summary.json` lists them, and how to read them.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CheckOutcome {
+    /// Name, figures and verdict (their keys stand at this level in the
+    /// JSON, as in `summary.json`).
+    #[serde(flatten)]
+    pub summary: SummaryCheck,
+    /// How to read the numbers.
+    pub evidence: String,
+}
+
+/// A check's name, figures and verdict: a check in `summary.json`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SummaryCheck {
     /// What was checked, e.g. "outer 1x (paper, L0 = 1 mm)".
     pub name: String,
     /// Gated or claim.
@@ -243,7 +255,8 @@ pub struct CheckOutcome {
     pub expected: f64,
     /// Value found.
     pub found: f64,
-    /// |found − expected| / expected where that is meaningful, else NaN.
+    /// |found − expected| / expected where that is meaningful, else NaN
+    /// (null in the JSON).
     pub rel_error: f64,
     /// The bound the check applies (relative error, margin in dB, rank
     /// correlation …).
@@ -256,14 +269,12 @@ pub struct CheckOutcome {
     /// "explained by a shaft line", "outside bound", …); `None` when it
     /// passed.
     pub failure: Option<String>,
-    /// A line search's window half-width, orders.
+    /// A line search's window half-width, orders (null for other checks).
     pub window_orders: Option<f64>,
     /// The SNR a line needs in that window to be significant, dB.
     pub threshold_snr_db: Option<f64>,
     /// The line's measured SNR over its local floor, dB.
     pub snr_db: Option<f64>,
-    /// How to read the numbers.
-    pub evidence: String,
 }
 
 /// A whole case.

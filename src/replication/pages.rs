@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use super::outcome::{run_label, CaseOutcome, CheckOutcome};
+use super::outcome::{run_label, CaseOutcome, SummaryCheck};
 use super::ReplicationError;
 use crate::bearing::{fault_name, Family};
 use crate::case::{Case, CheckKind, Metric};
@@ -30,7 +30,7 @@ fn number(v: f64) -> String {
 
 /// A line check's window (orders, and relative to k × theory), measured
 /// SNR and significance threshold.
-fn search_cells(c: &CheckOutcome) -> Option<SearchCells> {
+fn search_cells(c: &SummaryCheck) -> Option<SearchCells> {
     let window = c.window_orders?;
     let db = |v: Option<f64>| v.map_or("—".into(), |v| format!("{v:.1} dB"));
     Some(SearchCells {
@@ -46,7 +46,8 @@ fn search_cells(c: &CheckOutcome) -> Option<SearchCells> {
 fn rows(case: &CaseOutcome, link: Option<&str>) -> Vec<ResultRow> {
     case.checks
         .iter()
-        .map(|c: &CheckOutcome| ResultRow {
+        .map(|c| &c.summary)
+        .map(|c: &SummaryCheck| ResultRow {
             case: format!(
                 "{}: {}{}",
                 case.id,
@@ -203,7 +204,7 @@ pub fn write_pages(
         page.results(&rows(o, None)).map_err(report_err)?;
         page.heading(Heading::Subsection, "What each check read");
         for c in &o.checks {
-            page.paragraph(&format!("{}: {}", c.name, c.evidence));
+            page.paragraph(&format!("{}: {}", c.summary.name, c.evidence));
         }
         if let Some(png) = sweep_chart(case, o)? {
             write_png(&dir.join("sweep.png"), &png).map_err(report_err)?;

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use super::checks::{evaluate, Results};
-use super::outcome::CaseOutcome;
+use super::outcome::{CaseOutcome, SummaryCheck};
 use super::runner::{run_all, RunOptions};
 use super::ReplicationError;
 use crate::case::{list_cases, load_case, Case, CaseError, CheckKind};
@@ -32,35 +32,6 @@ pub struct SummaryCase {
     pub paper: String,
     /// Checks, gated and claim.
     pub checks: Vec<SummaryCheck>,
-}
-
-/// A check in `summary.json`.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct SummaryCheck {
-    /// What was checked.
-    pub name: String,
-    /// Gated or claim.
-    pub kind: CheckKind,
-    /// Expected value.
-    pub expected: f64,
-    /// Found value.
-    pub found: f64,
-    /// Relative error (NaN → null where not meaningful).
-    pub rel_error: f64,
-    /// Bound.
-    pub bound: f64,
-    /// The paper's printed value, where it has one.
-    pub paper_value: Option<f64>,
-    /// Held (gated) / reproduced (claim).
-    pub passed: bool,
-    /// Why not, in words; null when it passed.
-    pub failure: Option<String>,
-    /// A line search's window half-width, orders (null for other checks).
-    pub window_orders: Option<f64>,
-    /// SNR a line needs in that window to be significant, dB.
-    pub threshold_snr_db: Option<f64>,
-    /// The line's measured SNR over its local floor, dB.
-    pub snr_db: Option<f64>,
 }
 
 /// The cases `name` selects in `dir` ("all", an id, or a path), plus every
@@ -151,7 +122,7 @@ pub fn replicate(
         let checks = evaluate(case, runs, &results, &paper);
         let passed = checks
             .iter()
-            .all(|c| c.kind == CheckKind::Claim || c.passed);
+            .all(|c| c.summary.kind == CheckKind::Claim || c.summary.passed);
         outcomes.push(CaseOutcome {
             id: case.id.clone(),
             title: case.title.clone(),
@@ -175,24 +146,7 @@ pub fn replicate(
                 passed: o.passed,
                 wall_s: o.wall_s,
                 paper: o.paper.clone(),
-                checks: o
-                    .checks
-                    .iter()
-                    .map(|c| SummaryCheck {
-                        name: c.name.clone(),
-                        kind: c.kind,
-                        expected: c.expected,
-                        found: c.found,
-                        rel_error: c.rel_error,
-                        bound: c.bound,
-                        paper_value: c.paper_value,
-                        passed: c.passed,
-                        failure: c.failure.clone(),
-                        window_orders: c.window_orders,
-                        threshold_snr_db: c.threshold_snr_db,
-                        snr_db: c.snr_db,
-                    })
-                    .collect(),
+                checks: o.checks.iter().map(|c| c.summary.clone()).collect(),
             })
             .collect(),
     };

@@ -156,7 +156,11 @@ fn show(rows: &[CheckOutcome]) -> String {
         .map(|r| {
             format!(
                 "{}: passed {}, {:?}, rel {:.5}, SNR {:?}",
-                r.name, r.passed, r.failure, r.rel_error, r.snr_db
+                r.summary.name,
+                r.summary.passed,
+                r.summary.failure,
+                r.summary.rel_error,
+                r.summary.snr_db
             )
         })
         .collect::<Vec<_>>()
@@ -167,9 +171,13 @@ fn show(rows: &[CheckOutcome]) -> String {
 fn all_fail(rows: &[CheckOutcome], why: &str, rel_error: f64) {
     assert_eq!(rows.len(), 3, "{}", show(rows));
     for r in rows {
-        assert!(!r.passed, "{}", show(rows));
-        assert_eq!(r.failure.as_deref(), Some(why), "{}", show(rows));
-        assert!((r.rel_error - rel_error).abs() < 5e-4, "{}", show(rows));
+        assert!(!r.summary.passed, "{}", show(rows));
+        assert_eq!(r.summary.failure.as_deref(), Some(why), "{}", show(rows));
+        assert!(
+            (r.summary.rel_error - rel_error).abs() < 5e-4,
+            "{}",
+            show(rows)
+        );
     }
 }
 
@@ -195,7 +203,7 @@ fn a_speed_one_percent_off_fails_every_order_check_at_one_percent() {
         &lines("order", "outer"),
     );
     let truth = rows(&wide, &run(&wide, rec, &rec.speed, &rec.orders));
-    assert!(truth.iter().all(|r| r.passed), "{}", show(&truth));
+    assert!(truth.iter().all(|r| r.summary.passed), "{}", show(&truth));
     // An analysis that thinks the shaft turns 1 % slower finds every line
     // 1 % high: 1/0.99 − 1 = +1.010 %.
     let slow = scaled_speed(&rec.speed, 0.99);
@@ -222,8 +230,8 @@ fn a_speed_one_percent_off_fails_every_order_check_at_one_percent() {
         &run(&shipped_window, rec, &slow, &rec.orders),
     );
     for r in &off {
-        assert!(!r.passed, "{}", show(&off));
-        let why = r.failure.as_deref();
+        assert!(!r.summary.passed, "{}", show(&off));
+        let why = r.summary.failure.as_deref();
         assert!(
             matches!(why, Some("absent" | "not significant")),
             "{}",
@@ -278,8 +286,8 @@ fn a_family_the_record_does_not_carry_fails_its_order_checks_and_passes_absent()
     assert_eq!(out.len(), 15);
     let (orders, absent) = out.split_at(6);
     for r in orders {
-        assert!(!r.passed, "{}", show(&out));
-        let why = r.failure.as_deref().unwrap_or("");
+        assert!(!r.summary.passed, "{}", show(&out));
+        let why = r.summary.failure.as_deref().unwrap_or("");
         assert!(
             ["absent", "not significant", "outside bound", "no main line"].contains(&why)
                 || why.starts_with("explained by"),
@@ -288,11 +296,16 @@ fn a_family_the_record_does_not_carry_fails_its_order_checks_and_passes_absent()
         );
     }
     let (others, seeded) = absent.split_at(6);
-    assert!(others.iter().all(|r| r.passed), "{}", show(&out));
+    assert!(others.iter().all(|r| r.summary.passed), "{}", show(&out));
     for r in seeded {
-        assert!(!r.passed, "{}", show(&out));
-        assert_eq!(r.failure.as_deref(), Some("present"), "{}", show(&out));
-        assert!(r.snr_db.unwrap() > r.threshold_snr_db.unwrap());
+        assert!(!r.summary.passed, "{}", show(&out));
+        assert_eq!(
+            r.summary.failure.as_deref(),
+            Some("present"),
+            "{}",
+            show(&out)
+        );
+        assert!(r.summary.snr_db.unwrap() > r.summary.threshold_snr_db.unwrap());
     }
 }
 
@@ -332,11 +345,11 @@ fn the_healthy_control_checked_as_a_fault_case_fails_its_verdict() {
     };
     let as_fault = verdict_of(1);
     assert!(
-        !as_fault.passed,
+        !as_fault.summary.passed,
         "{}",
         show(std::slice::from_ref(&as_fault))
     );
-    assert_eq!(as_fault.failure.as_deref(), Some("verdict `none`"));
+    assert_eq!(as_fault.summary.failure.as_deref(), Some("verdict `none`"));
     assert!(
         as_fault.evidence.contains("below the healthy limit"),
         "{}",
@@ -346,13 +359,21 @@ fn the_healthy_control_checked_as_a_fault_case_fails_its_verdict() {
     // the shortened record stops at full speed and the step at its end
     // counts fully in the control's level spectrum but half in the filtered
     // record (`replication/level.rs`); the shipped records end at rest.
-    let below_db = 20.0 * (as_fault.expected / as_fault.found).log10();
+    let below_db = 20.0 * (as_fault.summary.expected / as_fault.summary.found).log10();
     assert!(
         (below_db - 20.0).abs() < 1.5,
         "{below_db} dB: {}",
         as_fault.evidence
     );
     let fault = verdict_of(2);
-    assert!(fault.passed, "{}", show(std::slice::from_ref(&fault)));
-    assert!(fault.found > 100.0 * fault.expected, "{}", fault.evidence);
+    assert!(
+        fault.summary.passed,
+        "{}",
+        show(std::slice::from_ref(&fault))
+    );
+    assert!(
+        fault.summary.found > 100.0 * fault.summary.expected,
+        "{}",
+        fault.evidence
+    );
 }

@@ -71,19 +71,19 @@ pub(super) fn beats_control_rows(ctx: &Context, check: &Check, all: &Results) ->
                 ctx.label(r, None)
             );
             let mut o = outcome(name, *kind);
-            o.bound = *margin;
+            o.summary.bound = *margin;
             match control_run {
                 Some(c) => {
                     let (a, b) = (metric_at(r, *family, *m, *k), metric_at(c, *family, *m, *k));
                     let got = margin_db(a, b, *m);
-                    (o.expected, o.found, o.passed) = (b, a, got >= *margin);
-                    o.failure = (!o.passed).then(|| "margin below the bound".into());
+                    (o.summary.expected, o.summary.found, o.summary.passed) = (b, a, got >= *margin);
+                    o.summary.failure = (!o.summary.passed).then(|| "margin below the bound".into());
                     o.evidence = format!(
                         "margin {got:.1} dB (needs {margin:.1} dB): this run {a:.4e}, control {b:.4e}"
                     );
                 }
                 None => {
-                    o.failure = Some("no control run".into());
+                    o.summary.failure = Some("no control run".into());
                     o.evidence =
                         format!("control case `{control}` has no {} run", variant.name());
                 }
@@ -117,12 +117,12 @@ pub(super) fn above_other_rows(ctx: &Context, check: &Check, all: &Results) -> V
             match (mine, partner) {
                 (Some(f), Some((Some(of), p))) => {
                     let (a, b) = (metric_of(r, f, *m), metric_of(p, of, *m));
-                    (o.expected, o.found, o.passed) = (b, a, a > b);
-                    o.failure = (!o.passed).then(|| "not above".into());
+                    (o.summary.expected, o.summary.found, o.summary.passed) = (b, a, a > b);
+                    o.summary.failure = (!o.summary.passed).then(|| "not above".into());
                     o.evidence = format!("{a:.4} here against {b:.4} in {other}");
                 }
                 _ => {
-                    o.failure = Some("no matching run".into());
+                    o.summary.failure = Some("no matching run".into());
                     o.evidence = format!("no matching run in `{other}`");
                 }
             }
@@ -156,9 +156,13 @@ pub(super) fn grows_rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
         format!("{} grows with fault size ({})", m.name(), variant.name()),
         *kind,
     );
-    (o.expected, o.found, o.bound, o.passed) =
-        (*min_rank_correlation, rho, *min_rank_correlation, grows);
-    o.failure = (!grows).then(|| "does not grow".into());
+    (
+        o.summary.expected,
+        o.summary.found,
+        o.summary.bound,
+        o.summary.passed,
+    ) = (*min_rank_correlation, rho, *min_rank_correlation, grows);
+    o.summary.failure = (!grows).then(|| "does not grow".into());
     let rho_text = if rho.is_finite() {
         format!("Spearman ρ = {rho:.2}")
     } else {

@@ -120,9 +120,9 @@ fn judge(
 /// The numbers of a search in the row and in words.
 fn fill(o: &mut CheckOutcome, j: &Judged, resolution_orders: f64) {
     let s = &j.search;
-    o.expected = s.expected_order;
-    o.window_orders = Some(s.half_width_orders);
-    o.threshold_snr_db = Some(s.threshold_snr_db);
+    o.summary.expected = s.expected_order;
+    o.summary.window_orders = Some(s.half_width_orders);
+    o.summary.threshold_snr_db = Some(s.threshold_snr_db);
     let window = format!(
         "window ±{:.4} orders (±{:.2} %), significant above {:.1} dB, resolution {:.4} orders",
         s.half_width_orders,
@@ -132,9 +132,9 @@ fn fill(o: &mut CheckOutcome, j: &Judged, resolution_orders: f64) {
     );
     o.evidence = match &s.peak {
         Some(p) => {
-            o.found = p.found_order;
-            o.rel_error = p.rel_error.abs();
-            o.snr_db = Some(p.snr_db);
+            o.summary.found = p.found_order;
+            o.summary.rel_error = p.rel_error.abs();
+            o.summary.snr_db = Some(p.snr_db);
             format!(
                 "found {:.5} ({:+.4} %), amplitude {:.3}, {:.1} dB over the local floor; {window}",
                 p.found_order,
@@ -246,11 +246,11 @@ pub(super) fn rows(
             }
         };
         let mut o = outcome(name(&suffix), line.kind);
-        o.bound = line.bound;
+        o.summary.bound = line.bound;
         if expect == Expect::Present {
-            o.paper_value = paper_simulated(ctx, line, paper);
+            o.summary.paper_value = paper_simulated(ctx, line, paper);
         }
-        o.failure = match (judge(a, line, window, &opts), expect) {
+        o.summary.failure = match (judge(a, line, window, &opts), expect) {
             (None, Expect::Present) => Some("absent".into()),
             (None, Expect::Absent) => None,
             (Some(j), _) => {
@@ -261,7 +261,7 @@ pub(super) fn rows(
                 }
             }
         };
-        o.passed = o.failure.is_none();
+        o.summary.passed = o.summary.failure.is_none();
         if let Some(n) = &line.note {
             o.evidence = format!("{n}; {}", o.evidence);
         }

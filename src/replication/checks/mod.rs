@@ -8,7 +8,7 @@ mod verdict;
 
 pub use levels::metric_of;
 
-use super::outcome::{CheckOutcome, RunOutcome};
+use super::outcome::{CheckOutcome, RunOutcome, SummaryCheck};
 use crate::case::{Case, Check, CheckKind, SpeedSource};
 use crate::model::Variant;
 use crate::reference::PaperValues;
@@ -62,19 +62,21 @@ impl<'a> Context<'a> {
 /// A row with nothing measured yet: values NaN, not passed.
 fn outcome(name: String, kind: CheckKind) -> CheckOutcome {
     CheckOutcome {
-        name,
-        kind,
-        expected: f64::NAN,
-        found: f64::NAN,
-        rel_error: f64::NAN,
-        bound: f64::NAN,
-        paper_value: None,
-        passed: false,
+        summary: SummaryCheck {
+            name,
+            kind,
+            expected: f64::NAN,
+            found: f64::NAN,
+            rel_error: f64::NAN,
+            bound: f64::NAN,
+            paper_value: None,
+            passed: false,
+            failure: None,
+            window_orders: None,
+            threshold_snr_db: None,
+            snr_db: None,
+        },
         evidence: String::new(),
-        failure: None,
-        window_orders: None,
-        threshold_snr_db: None,
-        snr_db: None,
     }
 }
 
@@ -86,7 +88,7 @@ fn no_analysis(
     reason: Option<&str>,
 ) -> CheckOutcome {
     let mut o = outcome(name, kind);
-    o.failure = Some(format!("no analysis under the {} speed", source.name()));
+    o.summary.failure = Some(format!("no analysis under the {} speed", source.name()));
     o.evidence = format!("the run was not analysed under the {} speed", source.name());
     if let Some(reason) = reason {
         o.evidence.push_str(&format!(": {reason}"));
@@ -129,10 +131,10 @@ pub fn evaluate(
     }
     // A passing row says nothing failed; a claim not reproduced says so.
     for o in &mut out {
-        if o.passed {
-            o.failure = None;
-        } else if o.failure.is_none() && o.kind == CheckKind::Claim {
-            o.failure = Some("not reproduced".into());
+        if o.summary.passed {
+            o.summary.failure = None;
+        } else if o.summary.failure.is_none() && o.summary.kind == CheckKind::Claim {
+            o.summary.failure = Some("not reproduced".into());
         }
     }
     out

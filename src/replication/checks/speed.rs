@@ -37,9 +37,14 @@ pub(super) fn rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
                 }
             });
             let mut o = outcome(name, kind);
-            (o.expected, o.found, o.rel_error, o.bound) = (0.0, score, score, bound);
-            o.passed = score <= bound;
-            o.failure = match (speed, o.passed) {
+            (
+                o.summary.expected,
+                o.summary.found,
+                o.summary.rel_error,
+                o.summary.bound,
+            ) = (0.0, score, score, bound);
+            o.summary.passed = score <= bound;
+            o.summary.failure = match (speed, o.summary.passed) {
                 (_, true) => None,
                 (None, false) => Some("no estimated speed".into()),
                 (Some(_), false) if score.is_nan() => Some("no estimate".into()),

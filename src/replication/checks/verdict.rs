@@ -22,20 +22,20 @@ pub(super) fn rows(
             let d = &sa.analysis.diagnosis;
             let band_rms = sa.analysis.signal.evidence.band_rms;
             let mut o = outcome(name, kind);
-            o.found = band_rms;
+            o.summary.found = band_rms;
             let gate = match &sa.level_gate {
                 Some(g) => {
-                    o.expected = g.limit_band_rms_m_s2().unwrap_or(f64::NAN);
+                    o.summary.expected = g.limit_band_rms_m_s2().unwrap_or(f64::NAN);
                     if let LevelGate::Control { margin_db, .. } = g {
-                        o.bound = *margin_db;
+                        o.summary.bound = *margin_db;
                     }
                     format!("level gate: {}", g.describe())
                 }
                 None => "no level gate".into(),
             };
             let missing = matches!(sa.level_gate, Some(LevelGate::Missing { .. }));
-            o.passed = d.kind == want && !missing;
-            o.failure = if missing {
+            o.summary.passed = d.kind == want && !missing;
+            o.summary.failure = if missing {
                 Some("no healthy control run".into())
             } else if d.kind != want {
                 Some(format!("verdict `{}`", fault_name(d.kind)))
