@@ -41,16 +41,18 @@ fn chart_frame(title: &str, x: &str, y: &str, columns: usize, rows: usize) -> Fr
     )
 }
 
-/// A map over `axes` of one value and text per cell (`xs` across, `ys`
-/// down, row-major), coloured on `scale`: (label, value range).
-pub(super) fn map(
+/// A map over `axes` (`xs` across, `ys` down) of `items` grouped by cell,
+/// each cell's value and text given by `cell` from the cell's items,
+/// coloured on `scale`: (label, value range).
+pub(super) fn map<'a, T>(
     title: &str,
     (colour_label, colour_range): (&str, (f64, f64)),
-    axes: MapAxes,
-    (xs, ys): (&[String], &[String]),
-    cells: Vec<(f64, String)>,
+    (axes, xs, ys): (MapAxes, &[String], &[String]),
+    items: impl Iterator<Item = (&'a RecordDoc, T)>,
+    cell: impl Fn(&[T]) -> (f64, String),
 ) -> Result<Vec<u8>, SweepError> {
-    let (values, text): (Vec<f64>, Vec<String>) = cells.into_iter().unzip();
+    let (values, text): (Vec<f64>, Vec<String>) =
+        grid(xs, ys, axes, items).iter().map(|c| cell(c)).unzip();
     let params = MatrixChart {
         frame: chart_frame(title, axes.x.name(), axes.y.name(), xs.len(), ys.len()),
         colour_label: colour_label.into(),
@@ -80,7 +82,7 @@ pub(super) fn median(values: &mut [f64]) -> Option<f64> {
 
 /// The values of `items` grouped by cell, `ys` top to bottom and `xs` left
 /// to right.
-pub(super) fn grid<'a, T>(
+fn grid<'a, T>(
     xs: &[String],
     ys: &[String],
     axes: MapAxes,

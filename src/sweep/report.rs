@@ -7,7 +7,7 @@ use std::path::Path;
 
 use crate::report::html::{write_html, Heading, Page};
 
-use super::maps::{categories, confusion, grid, map, median, SPEED_ERROR_SCALE_TOP_PERCENT};
+use super::maps::{categories, confusion, map, median, SPEED_ERROR_SCALE_TOP_PERCENT};
 use super::status::{Status, TaskState};
 use super::{Axis, RecordDoc, Sweep, SweepError};
 
@@ -149,6 +149,7 @@ pub fn write_report(
     let rows: Vec<(&str, &str)> = summary.iter().map(|(k, v)| (*k, v.as_str())).collect();
     page.key_values(&rows);
     let (xs, ys) = (categories(&docs, axes.x), categories(&docs, axes.y));
+    let grid = (axes, xs.as_slice(), ys.as_slice());
     if !orders.is_empty() {
         page.heading(Heading::Section, "Verdicts");
         page.image_png(
@@ -156,47 +157,36 @@ pub fn write_report(
              is the share of the row",
             &confusion(&orders)?,
         );
-        let cells = grid(
-            &xs,
-            &ys,
-            axes,
-            orders.iter().map(|(d, o)| (*d, Some(o.correct))),
-        );
-        let values: Vec<(f64, String)> = cells
-            .iter()
-            .map(|c| {
+        let png = map(
+            "Verdict accuracy",
+            ("share of verdicts correct", (0.0, 1.0)),
+            grid,
+            orders.iter().map(|(d, o)| (*d, o.correct)),
+            |c| {
                 let n = c.len();
-                let k = c.iter().filter(|v| **v == Some(true)).count();
+                let k = c.iter().filter(|v| **v).count();
                 if n == 0 {
                     (f64::NAN, String::new())
                 } else {
                     (k as f64 / n as f64, format!("{k}/{n}"))
                 }
-            })
-            .collect();
-        let scale = ("share of verdicts correct", (0.0, 1.0));
-        let png = map("Verdict accuracy", scale, axes, (&xs, &ys), values)?;
-        page.image_png(
-            &format!(
-                "Verdict accuracy over {} × {}: correct of the records in each cell",
-                axes.y.name(),
-                axes.x.name()
-            ),
-            &png,
-        );
+            },
+        )?;
+        let reading = "correct of the records in each cell";
+        page.image_png(&caption("Verdict accuracy", axes, reading), &png);
     }
     if !tracked.is_empty() {
         page.heading(Heading::Section, "Tacholess speed");
-        let cells = grid(
-            &xs,
-            &ys,
-            axes,
-            tracked.iter().map(|(d, t)| (*d, Some(t.speed_rel_rms))),
-        );
-        let values: Vec<(f64, String)> = cells
-            .iter()
-            .map(|c| {
-                let mut scored: Vec<f64> = c.iter().filter_map(|v| v.flatten()).collect();
+        let png = map(
+            "Speed error",
+            (
+                "median relative RMS error, %",
+                (0.0, SPEED_ERROR_SCALE_TOP_PERCENT),
+            ),
+            grid,
+            tracked.iter().map(|(d, t)| (*d, t.speed_rel_rms)),
+            |c| {
+                let mut scored: Vec<f64> = c.iter().filter_map(|v| *v).collect();
                 let n = c.len();
                 match median(&mut scored) {
                     _ if n == 0 => (f64::NAN, String::new()),
@@ -206,23 +196,12 @@ pub fn write_report(
                         format!("{:.2} % ({}/{n})", 100.0 * m, scored.len()),
                     ),
                 }
-            })
-            .collect();
-        let scale = (
-            "median relative RMS error, %",
-            (0.0, SPEED_ERROR_SCALE_TOP_PERCENT),
-        );
-        let png = map("Speed error", scale, axes, (&xs, &ys), values)?;
-        page.image_png(
-            &format!(
-                "Tracker speed error over {} × {}: median relative RMS difference from the \
-                 true speed over the records with a confident track (their count of the \
-                 cell's in brackets); grey where no record has one",
-                axes.y.name(),
-                axes.x.name()
-            ),
-            &png,
-        );
+            },
+        )?;
+        let reading = "median relative RMS difference from the true speed over the records \
+                       with a confident track (their count of the cell's in brackets); grey \
+                       where no record has one";
+        page.image_png(&caption("Tracker speed error", axes, reading), &png);
     }
     let failed: Vec<(String, String)> = sweep
         .tasks
@@ -246,6 +225,16 @@ pub fn write_report(
     }
     write_html(out, &page.render())?;
     Ok(())
+}
+
+/// A map's caption: `what` over the map's axes (y × x), then how to read
+/// its cells.
+fn caption(what: &str, axes: MapAxes, reading: &str) -> String {
+    format!(
+        "{what} over {} × {}: {reading}",
+        axes.y.name(),
+        axes.x.name()
+    )
 }
 
 fn percent(k: usize, n: usize) -> f64 {
