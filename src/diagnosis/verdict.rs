@@ -111,35 +111,26 @@ pub fn diagnose(
             ),
         };
     };
-    if let Some(min_k) = opts.min_impulsiveness {
-        if band.impulsiveness < min_k {
-            return Diagnosis {
-                kind: None,
-                confidence: (1.0 - band.impulsiveness / min_k).clamp(0.0, 1.0),
-                reason: format!(
-                    "{} lines are significant (evidence {:.1}) but the band is not \
-                     impulsive (kurtosis {:.2} < {min_k:.2})",
-                    best.kind.name(),
-                    best.evidence,
-                    band.impulsiveness,
-                ),
-            };
-        }
-    }
-    if let Some(min_rms) = opts.min_band_rms {
-        if band.band_rms < min_rms {
-            return Diagnosis {
-                kind: None,
-                confidence: (1.0 - band.band_rms / min_rms).clamp(0.0, 1.0),
-                reason: format!(
-                    "{} lines are significant but the band level {:.4e} is below the \
-                     healthy limit {:.4e}",
-                    best.kind.name(),
-                    band.band_rms,
-                    min_rms
-                ),
-            };
-        }
+    let not_impulsive = gate(band.impulsiveness, opts.min_impulsiveness, |min_k| {
+        format!(
+            "{} lines are significant (evidence {:.1}) but the band is not \
+             impulsive (kurtosis {:.2} < {min_k:.2})",
+            best.kind.name(),
+            best.evidence,
+            band.impulsiveness,
+        )
+    });
+    let too_quiet = gate(band.band_rms, opts.min_band_rms, |min_rms| {
+        format!(
+            "{} lines are significant but the band level {:.4e} is below the \
+             healthy limit {:.4e}",
+            best.kind.name(),
+            band.band_rms,
+            min_rms
+        )
+    });
+    if let Some(healthy) = not_impulsive.or(too_quiet) {
+        return healthy;
     }
     let second = ranked
         .iter()
@@ -171,6 +162,18 @@ pub fn diagnose(
             second,
         ),
     }
+}
+
+/// A gate on the band: `value` below `min` gives no fault verdict, the
+/// more confidently the further below it falls; `None` when there is no
+/// gate or `value` passes it. `reason(min)` says why.
+fn gate(value: f64, min: Option<f64>, reason: impl FnOnce(f64) -> String) -> Option<Diagnosis> {
+    let min = min.filter(|&min| value < min)?;
+    Some(Diagnosis {
+        kind: None,
+        confidence: (1.0 - value / min).clamp(0.0, 1.0),
+        reason: reason(min),
+    })
 }
 
 #[cfg(test)]
