@@ -72,25 +72,20 @@ mod tests {
         let v = paper_values();
         assert_eq!(v.theory_printed.outer_order, 7.082);
         assert_eq!(v.simulated_printed.roller_order, 2.8694);
-        let SpeedSpec::Polynomial {
-            coefficients_rpm, ..
-        } = SpeedSpec::paper_outer_quartic()
-        else {
-            unreachable!()
+        let coefficients_rpm = |spec| match spec {
+            SpeedSpec::Polynomial {
+                coefficients_rpm, ..
+            } => coefficients_rpm,
+            _ => unreachable!("the paper's quartics are polynomials"),
         };
+        let printed = v.fitted_speed_printed;
         assert_eq!(
-            coefficients_rpm,
-            v.fitted_speed_printed.outer_coefficients_rpm
+            coefficients_rpm(SpeedSpec::paper_outer_quartic()),
+            printed.outer_coefficients_rpm
         );
-        let SpeedSpec::Polynomial {
-            coefficients_rpm, ..
-        } = SpeedSpec::paper_inner_quartic()
-        else {
-            unreachable!()
-        };
         assert_eq!(
-            coefficients_rpm,
-            v.fitted_speed_printed.inner_coefficients_rpm
+            coefficients_rpm(SpeedSpec::paper_inner_quartic()),
+            printed.inner_coefficients_rpm
         );
     }
 }
