@@ -80,31 +80,31 @@ fn same_file(_file: &File, path: &Path) -> bool {
 mod tests {
     use super::*;
 
+    /// The lock at `path`, which the test expects to be free.
+    fn held(path: &Path) -> TaskLock {
+        match acquire(path).unwrap() {
+            Acquired::Held(lock) => lock,
+            Acquired::Busy => panic!("{} is busy", path.display()),
+        }
+    }
+
     #[test]
     fn a_held_lock_is_busy_to_others_and_free_after_release() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.lock");
-        let Acquired::Held(lock) = acquire(&path).unwrap() else {
-            panic!("a fresh lock is free");
-        };
+        let lock = held(&path);
         assert!(matches!(acquire(&path).unwrap(), Acquired::Busy));
         lock.release();
         assert!(!path.exists());
-        let Acquired::Held(again) = acquire(&path).unwrap() else {
-            panic!("a released lock is free");
-        };
-        again.release();
+        held(&path).release();
     }
 
     #[test]
     fn a_dropped_lock_frees_the_task() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.lock");
-        let Acquired::Held(lock) = acquire(&path).unwrap() else {
-            panic!("free");
-        };
         // As when the holder dies: the file stays, the lock goes.
-        drop(lock);
+        drop(held(&path));
         assert!(path.exists());
         assert!(matches!(acquire(&path).unwrap(), Acquired::Held(_)));
     }
