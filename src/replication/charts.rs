@@ -49,11 +49,7 @@ impl RunCharts<'_> {
         let mut charts = Vec::new();
         let wave = waveform(
             &WaveformChart {
-                frame: Frame::new(
-                    &format!("Vibration ({})", self.label),
-                    "time, s",
-                    "acceleration, m/s²",
-                ),
+                frame: self.over_time("Vibration", "acceleration, m/s²"),
                 start_s: 0.0,
                 fs_hz: self.fs_hz,
             },
@@ -100,11 +96,7 @@ impl RunCharts<'_> {
         }
         let speed_png = lines(
             &LinesChart {
-                frame: Frame::new(
-                    &format!("Shaft speed ({})", self.label),
-                    "time, s",
-                    "speed, rpm",
-                ),
+                frame: self.over_time("Shaft speed", "speed, rpm"),
                 legend: LegendPosition::LowerRight,
                 ..LinesChart::default()
             },
@@ -119,6 +111,12 @@ impl RunCharts<'_> {
             charts.push(self.spectrum(source, a)?);
         }
         Ok(charts)
+    }
+
+    /// The frame of a chart over the run's time: titled "`what` (run
+    /// label)", `y_label` up.
+    fn over_time(&self, what: &str, y_label: &str) -> Frame {
+        Frame::new(&format!("{what} ({})", self.label), "time, s", y_label)
     }
 
     /// The order spectrum of one analysis, its significant lines marked.
