@@ -71,19 +71,20 @@ pub(super) fn beats_control_rows(ctx: &Context, check: &Check, all: &Results) ->
                 ctx.label(r, None)
             );
             let mut o = outcome(name, *kind);
-            o.summary.bound = *margin;
+            let row = &mut o.summary;
+            row.bound = *margin;
             match control_run {
                 Some(c) => {
                     let (a, b) = (metric_at(r, *family, *m, *k), metric_at(c, *family, *m, *k));
                     let got = margin_db(a, b, *m);
-                    (o.summary.expected, o.summary.found, o.summary.passed) = (b, a, got >= *margin);
-                    o.summary.failure = (!o.summary.passed).then(|| "margin below the bound".into());
+                    (row.expected, row.found, row.passed) = (b, a, got >= *margin);
+                    row.failure = (!row.passed).then(|| "margin below the bound".into());
                     o.evidence = format!(
                         "margin {got:.1} dB (needs {margin:.1} dB): this run {a:.4e}, control {b:.4e}"
                     );
                 }
                 None => {
-                    o.summary.failure = Some("no control run".into());
+                    row.failure = Some("no control run".into());
                     o.evidence =
                         format!("control case `{control}` has no {} run", variant.name());
                 }
@@ -109,6 +110,7 @@ pub(super) fn above_other_rows(ctx: &Context, check: &Check, all: &Results) -> V
         .map(|r| {
             let name = format!("{} above {other} ({})", m.name(), ctx.label(r, None));
             let mut o = outcome(name, *kind);
+            let row = &mut o.summary;
             let partner = other_runs.and_then(|(oc, rs)| {
                 rs.iter()
                     .find(|p| p.variant == r.variant && p.fault_size_mm == r.fault_size_mm)
@@ -117,12 +119,12 @@ pub(super) fn above_other_rows(ctx: &Context, check: &Check, all: &Results) -> V
             match (mine, partner) {
                 (Some(f), Some((Some(of), p))) => {
                     let (a, b) = (metric_of(r, f, *m), metric_of(p, of, *m));
-                    (o.summary.expected, o.summary.found, o.summary.passed) = (b, a, a > b);
-                    o.summary.failure = (!o.summary.passed).then(|| "not above".into());
+                    (row.expected, row.found, row.passed) = (b, a, a > b);
+                    row.failure = (!row.passed).then(|| "not above".into());
                     o.evidence = format!("{a:.4} here against {b:.4} in {other}");
                 }
                 _ => {
-                    o.summary.failure = Some("no matching run".into());
+                    row.failure = Some("no matching run".into());
                     o.evidence = format!("no matching run in `{other}`");
                 }
             }
@@ -156,13 +158,10 @@ pub(super) fn grows_rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
         format!("{} grows with fault size ({})", m.name(), variant.name()),
         *kind,
     );
-    (
-        o.summary.expected,
-        o.summary.found,
-        o.summary.bound,
-        o.summary.passed,
-    ) = (*min_rank_correlation, rho, *min_rank_correlation, grows);
-    o.summary.failure = (!grows).then(|| "does not grow".into());
+    let row = &mut o.summary;
+    (row.expected, row.found, row.bound, row.passed) =
+        (*min_rank_correlation, rho, *min_rank_correlation, grows);
+    row.failure = (!grows).then(|| "does not grow".into());
     let rho_text = if rho.is_finite() {
         format!("Spearman ρ = {rho:.2}")
     } else {

@@ -37,14 +37,10 @@ pub(super) fn rows(ctx: &Context, check: &Check) -> Vec<CheckOutcome> {
                 }
             });
             let mut o = outcome(name, kind);
-            (
-                o.summary.expected,
-                o.summary.found,
-                o.summary.rel_error,
-                o.summary.bound,
-            ) = (0.0, score, score, bound);
-            o.summary.passed = score <= bound;
-            o.summary.failure = match (speed, o.summary.passed) {
+            let row = &mut o.summary;
+            (row.expected, row.found, row.rel_error, row.bound) = (0.0, score, score, bound);
+            row.passed = score <= bound;
+            row.failure = match (speed, row.passed) {
                 (_, true) => None,
                 (None, false) => Some("no estimated speed".into()),
                 (Some(_), false) if score.is_nan() => Some("no estimate".into()),
