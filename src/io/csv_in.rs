@@ -5,7 +5,7 @@ use std::fs::File;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
 
-use super::recording::{not_applicable, reconcile_rate};
+use super::recording::reconcile_rate;
 use super::time_axis::{rate_from_times, TIME_RATE_REL_TOL};
 use super::{ChannelSelector, ReadOptions, Recording, RecordingError};
 
@@ -228,23 +228,14 @@ fn layout(
     Ok((layout, first_row, line))
 }
 
-fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
-    if opts.var.is_some() {
-        return Err(not_applicable(path, "var", "text", "channel"));
-    }
-    Ok(())
-}
-
 /// Data column names (or indices as text when there is no header).
-pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, RecordingError> {
-    check_options(path, opts)?;
+pub(super) fn channels(path: &Path) -> Result<Vec<String>, RecordingError> {
     let mut lines = Lines::open(path)?;
     Ok(layout(path, &mut lines)?.0.names())
 }
 
 /// Read one data column; see [`super::read_recording`].
 pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, RecordingError> {
-    check_options(path, opts)?;
     let mut lines = Lines::open(path)?;
     let (layout, first_row, first_line) = layout(path, &mut lines)?;
     let data = layout.data_columns();

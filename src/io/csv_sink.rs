@@ -5,6 +5,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use super::record_check::{check_record, RecordPlace};
 use super::{AtomicFile, WriteError};
 
 /// One output column: a quantity and its unit, written as the header cell
@@ -85,24 +86,13 @@ impl CsvSink {
     pub fn write_row(&mut self, row: &[f64]) -> Result<(), WriteError> {
         // Rows are numbered as a spreadsheet shows them: the header is row 1.
         let row_number = self.rows + 2;
-        if row.len() != self.columns {
-            return Err(WriteError::Width {
-                path: self.file.path().to_path_buf(),
-                what: "row",
-                index: row_number,
-                got: row.len(),
-                expected: self.columns,
-            });
-        }
-        if let Some((i, &value)) = row.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(WriteError::NonFinite {
-                path: self.file.path().to_path_buf(),
-                what: "row",
-                index: row_number,
-                column: i + 1,
-                value,
-            });
-        }
+        let place = RecordPlace {
+            path: self.file.path(),
+            what: "row",
+            index: row_number,
+            first_column: 1,
+        };
+        check_record(place, row, self.columns)?;
         let mut result = Ok(());
         for (i, value) in row.iter().enumerate() {
             let sep = if i + 1 == row.len() { "\n" } else { "," };

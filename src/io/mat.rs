@@ -8,7 +8,7 @@ use std::path::Path;
 
 use matrw::{MatFile, MatVariable, MatlabType};
 
-use super::recording::{first_non_finite, not_applicable, reconcile_rate, STORED_RATE_REL_TOL};
+use super::recording::{first_non_finite, reconcile_rate, STORED_RATE_REL_TOL};
 use super::{ReadOptions, Recording, RecordingError};
 
 /// Suffix of the CWRU drive-end accelerometer variables (`X105_DE_time`),
@@ -223,16 +223,8 @@ fn list(names: impl Iterator<Item = String>) -> String {
     }
 }
 
-fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
-    if opts.channel.is_some() {
-        return Err(not_applicable(path, "channel", "MAT", "var"));
-    }
-    Ok(())
-}
-
 /// Numeric vector variables, as dotted paths.
-pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, RecordingError> {
-    check_options(path, opts)?;
+pub(super) fn channels(path: &Path) -> Result<Vec<String>, RecordingError> {
     let mat = load(path)?;
     let entries = entries(&mat);
     Ok(signal_candidates(&entries)
@@ -243,7 +235,6 @@ pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, R
 
 /// Read the `var` vector, or the default one; see [`super::read_recording`].
 pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, RecordingError> {
-    check_options(path, opts)?;
     let mat = load(path)?;
     let entries = entries(&mat);
     let entry = match &opts.var {

@@ -13,6 +13,7 @@ mod csv_in;
 mod csv_sink;
 mod error;
 mod mat;
+mod record_check;
 mod recording;
 mod time_axis;
 mod wav;

@@ -148,9 +148,7 @@ fn sniff(path: &Path) -> Option<Format> {
 ///
 /// Every sample must be finite.
 pub fn read_recording(path: &Path, opts: &ReadOptions) -> Result<Recording, RecordingError> {
-    let format = format_of(path)?;
-    check_option_rate(path, opts)?;
-    match format {
+    match checked_format(path, opts)? {
         Format::Wav => wav::read(path, opts),
         Format::Text => csv_in::read(path, opts),
         Format::Mat => mat::read(path, opts),
@@ -161,13 +159,38 @@ pub fn read_recording(path: &Path, opts: &ReadOptions) -> Result<Recording, Reco
 /// channel indices, text column names (or indices without a header,
 /// `time_s` excluded), MAT numeric vector variables.
 pub fn list_channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, RecordingError> {
+    match checked_format(path, opts)? {
+        Format::Wav => wav::channels(path),
+        Format::Text => csv_in::channels(path),
+        Format::Mat => mat::channels(path),
+    }
+}
+
+/// The format of `path`, once `opts` is known to make sense for it.
+fn checked_format(path: &Path, opts: &ReadOptions) -> Result<Format, RecordingError> {
     let format = format_of(path)?;
     check_option_rate(path, opts)?;
-    match format {
-        Format::Wav => wav::channels(path, opts),
-        Format::Text => csv_in::channels(path, opts),
-        Format::Mat => mat::channels(path, opts),
+    check_selector(path, format, opts)?;
+    Ok(format)
+}
+
+/// Refuse the selector a format does not take: MAT files pick a variable,
+/// WAV and text files a channel.
+fn check_selector(path: &Path, format: Format, opts: &ReadOptions) -> Result<(), RecordingError> {
+    let (given, option, name, instead) = match format {
+        Format::Wav => (opts.var.is_some(), "var", "WAV", "channel"),
+        Format::Text => (opts.var.is_some(), "var", "text", "channel"),
+        Format::Mat => (opts.channel.is_some(), "channel", "MAT", "var"),
+    };
+    if given {
+        return Err(RecordingError::OptionNotApplicable {
+            path: path.to_path_buf(),
+            option,
+            format: name,
+            instead,
+        });
     }
+    Ok(())
 }
 
 fn check_option_rate(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
@@ -239,20 +262,5 @@ pub(super) fn first_non_finite(
             value: samples[i],
         }),
         None => Ok(()),
-    }
-}
-
-/// Refuse an option that means nothing for this format.
-pub(super) fn not_applicable(
-    path: &Path,
-    option: &'static str,
-    format: &'static str,
-    instead: &'static str,
-) -> RecordingError {
-    RecordingError::OptionNotApplicable {
-        path: path.to_path_buf(),
-        option,
-        format,
-        instead,
     }
 }

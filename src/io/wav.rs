@@ -6,7 +6,7 @@ use std::path::Path;
 
 use hound::{SampleFormat, WavReader};
 
-use super::recording::{not_applicable, reconcile_rate, STORED_RATE_REL_TOL};
+use super::recording::{reconcile_rate, STORED_RATE_REL_TOL};
 use super::{ChannelSelector, ReadOptions, Recording, RecordingError};
 
 type Reader = WavReader<BufReader<File>>;
@@ -68,22 +68,13 @@ fn names(path: &Path, channels: u16) -> Vec<String> {
     }
 }
 
-fn check_options(path: &Path, opts: &ReadOptions) -> Result<(), RecordingError> {
-    if opts.var.is_some() {
-        return Err(not_applicable(path, "var", "WAV", "channel"));
-    }
-    Ok(())
-}
-
 /// Channel indices `0..n` as text.
-pub(super) fn channels(path: &Path, opts: &ReadOptions) -> Result<Vec<String>, RecordingError> {
-    check_options(path, opts)?;
+pub(super) fn channels(path: &Path) -> Result<Vec<String>, RecordingError> {
     Ok(names(path, open(path)?.spec().channels))
 }
 
 /// Read the selected channel (default 0), streaming the interleaved data.
 pub(super) fn read(path: &Path, opts: &ReadOptions) -> Result<Recording, RecordingError> {
-    check_options(path, opts)?;
     let mut reader = open(path)?;
     let spec = reader.spec();
     let n_channels = usize::from(spec.channels);

@@ -3,6 +3,7 @@
 use std::io::{Seek, SeekFrom, Write};
 use std::path::Path;
 
+use super::record_check::{check_record, RecordPlace};
 use super::{AtomicFile, WriteError};
 
 /// `WAVE_FORMAT_IEEE_FLOAT` (mmreg.h).
@@ -111,24 +112,13 @@ impl WavSink {
 
     /// Append one frame: one sample per channel, in channel order.
     pub fn write_frame(&mut self, frame: &[f32]) -> Result<(), WriteError> {
-        if frame.len() != self.channels {
-            return Err(WriteError::Width {
-                path: self.file.path().to_path_buf(),
-                what: "frame",
-                index: self.frames,
-                got: frame.len(),
-                expected: self.channels,
-            });
-        }
-        if let Some((column, &value)) = frame.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(WriteError::NonFinite {
-                path: self.file.path().to_path_buf(),
-                what: "frame",
-                index: self.frames,
-                column,
-                value: f64::from(value),
-            });
-        }
+        let place = RecordPlace {
+            path: self.file.path(),
+            what: "frame",
+            index: self.frames,
+            first_column: 0,
+        };
+        check_record(place, frame, self.channels)?;
         if self.frames >= self.max_frames {
             return Err(WriteError::TooLarge {
                 path: self.file.path().to_path_buf(),

@@ -111,45 +111,21 @@ fn response_is_the_damped_sinusoid() {
 #[test]
 fn snr_sets_the_noise_power_and_seed_reproduces_bits() {
     let speed = SpeedSpec::parse("const:1500").unwrap().build(2.0).unwrap();
-    let a = synthesize(
-        &spec(
-            vec![outer_train(3.0, 0.01)],
-            NoiseLevel::SnrDb { snr_db: 0.0 },
-            42,
-        ),
-        &speed,
-    )
-    .unwrap();
-    let b = synthesize(
-        &spec(
-            vec![outer_train(3.0, 0.01)],
-            NoiseLevel::SnrDb { snr_db: 0.0 },
-            42,
-        ),
-        &speed,
-    )
-    .unwrap();
+    let run = |noise: NoiseLevel, seed: u64| {
+        synthesize(&spec(vec![outer_train(3.0, 0.01)], noise, seed), &speed).unwrap()
+    };
+    let zero_db = NoiseLevel::SnrDb { snr_db: 0.0 };
+    let a = run(zero_db, 42);
+    let b = run(zero_db, 42);
     assert!(a
         .samples
         .iter()
         .zip(&b.samples)
         .all(|(x, y)| x.to_bits() == y.to_bits()));
-    let c = synthesize(
-        &spec(
-            vec![outer_train(3.0, 0.01)],
-            NoiseLevel::SnrDb { snr_db: 0.0 },
-            43,
-        ),
-        &speed,
-    )
-    .unwrap();
+    let c = run(zero_db, 43);
     assert!(a.samples != c.samples);
     // 0 dB: total power is twice the clean power (within the noise's sampling spread).
-    let clean = synthesize(
-        &spec(vec![outer_train(3.0, 0.01)], NoiseLevel::None, 42),
-        &speed,
-    )
-    .unwrap();
+    let clean = run(NoiseLevel::None, 42);
     let p = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64;
     let ratio = p(&a.samples) / p(&clean.samples);
     assert!((1.9..2.1).contains(&ratio), "power ratio {ratio}");
