@@ -41,6 +41,18 @@ const LM_START: f64 = 1e-6;
 const LM_FACTOR: f64 = 10.0;
 const LM_MAX: f64 = 1e8;
 
+/// The LM damping after a failed step (no Newton step, or no decrease along
+/// it): first [`LM_START`], then [`LM_FACTOR`] times more; `None` once it
+/// would pass [`LM_MAX`] and the search gives up.
+fn raised_damping(lambda: f64) -> Option<f64> {
+    let raised = if lambda == 0.0 {
+        LM_START
+    } else {
+        lambda * LM_FACTOR
+    };
+    (raised <= LM_MAX).then_some(raised)
+}
+
 type Positions = SVector<f64, DOF_COUNT>;
 
 /// A converged static equilibrium.
@@ -130,13 +142,9 @@ impl BearingModel {
                 }
             }
             let Some(step) = system.lu().solve(&(-r)) else {
-                lambda = if lambda == 0.0 {
-                    LM_START
-                } else {
-                    lambda * LM_FACTOR
-                };
-                if lambda > LM_MAX {
-                    break;
+                match raised_damping(lambda) {
+                    Some(raised) => lambda = raised,
+                    None => break,
                 }
                 continue;
             };
@@ -162,16 +170,10 @@ impl BearingModel {
                         lambda / LM_FACTOR
                     };
                 }
-                None => {
-                    lambda = if lambda == 0.0 {
-                        LM_START
-                    } else {
-                        lambda * LM_FACTOR
-                    };
-                    if lambda > LM_MAX {
-                        break;
-                    }
-                }
+                None => match raised_damping(lambda) {
+                    Some(raised) => lambda = raised,
+                    None => break,
+                },
             }
         }
         Err(ModelError::EquilibriumNotConverged {

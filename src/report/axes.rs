@@ -103,6 +103,20 @@ pub(crate) fn draw_mesh(
     mesh.draw().map_err(ReportError::draw(name))
 }
 
+/// Builds axes over `x` × `y` on `area` and draws their light grid, ticks
+/// and `labels` (x, y): what every line chart starts from.
+pub(crate) fn gridded<'a, 'b>(
+    area: &'a Area<'b>,
+    (x, y): ((f64, f64), (f64, f64)),
+    labels: (&str, &str),
+    x_axis: XAxis,
+    chart: &'static str,
+) -> Result<Chart<'a, 'b>, ReportError> {
+    let mut axes = build(area, x, y, x_axis, chart)?;
+    draw_mesh(&mut axes, labels, x_axis, GridLines::Shown, chart)?;
+    Ok(axes)
+}
+
 /// Where a legend goes inside the plot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LegendPosition {

@@ -3,7 +3,7 @@
 
 use plotters::prelude::*;
 
-use super::axes::{self, GridLines, LegendPosition, XAxis};
+use super::axes::{self, LegendPosition, XAxis};
 use super::envelope;
 use super::png::{self, Area};
 use super::style::{self, Frame};
@@ -153,13 +153,12 @@ fn draw(
     y_range: (f64, f64),
 ) -> Result<(), ReportError> {
     let body = axes::titled(root, &params.frame.title, CHART)?;
-    let mut chart = axes::build(&body, x_range, y_range, XAxis::Labelled, CHART)?;
     let frame = &params.frame;
-    axes::draw_mesh(
-        &mut chart,
+    let mut chart = axes::gridded(
+        &body,
+        (x_range, y_range),
         (&frame.x_label, &frame.y_label),
         XAxis::Labelled,
-        GridLines::Shown,
         CHART,
     )?;
 

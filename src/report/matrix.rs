@@ -151,52 +151,44 @@ fn draw(root: &Area<'_>, params: &MatrixChart, cells: Cells<'_>) -> Result<(), R
                 .map_err(&err)?;
             body.draw(&Rectangle::new([(x0, y0), (x1, y1)], WHITE.stroke_width(1)))
                 .map_err(&err)?;
-            let centre = Pos::new(HPos::Center, VPos::Center);
-            body.draw(&Text::new(
-                cells.text[i].clone(),
-                ((x0 + x1) / 2, (y0 + y1) / 2),
-                tick.clone().color(&ink).pos(centre),
-            ))
-            .map_err(&err)?;
+            let centre = ((x0 + x1) / 2, (y0 + y1) / 2);
+            let ink = tick.color(&ink);
+            put_text(
+                &body,
+                &cells.text[i],
+                centre,
+                &ink,
+                (HPos::Center, VPos::Center),
+            )?;
         }
     }
     for (c, name) in cells.columns.iter().enumerate() {
         let x = (x_of(c as i32) + x_of(c as i32 + 1)) / 2;
-        let at = Pos::new(HPos::Center, VPos::Top);
-        body.draw(&Text::new(
-            name.clone(),
-            (x, bottom + LABEL_GAP_PX),
-            tick.clone().pos(at),
-        ))
-        .map_err(&err)?;
+        let at = (x, bottom + LABEL_GAP_PX);
+        put_text(&body, name, at, &tick, (HPos::Center, VPos::Top))?;
     }
     for (r, name) in cells.rows.iter().enumerate() {
         let y = (y_of(r as i32) + y_of(r as i32 + 1)) / 2;
-        let at = Pos::new(HPos::Right, VPos::Center);
-        body.draw(&Text::new(
-            name.clone(),
-            (left - LABEL_GAP_PX, y),
-            tick.clone().pos(at),
-        ))
-        .map_err(&err)?;
+        let at = (left - LABEL_GAP_PX, y);
+        put_text(&body, name, at, &tick, (HPos::Right, VPos::Center))?;
     }
-    let centre_top = Pos::new(HPos::Center, VPos::Bottom);
-    body.draw(&Text::new(
-        params.frame.x_label.clone(),
-        ((left + right) / 2, h - MARGIN_PX),
-        label.clone().pos(centre_top),
-    ))
-    .map_err(&err)?;
-    let rotated = label
-        .clone()
-        .transform(FontTransform::Rotate270)
-        .pos(Pos::new(HPos::Center, VPos::Top));
-    body.draw(&Text::new(
-        params.frame.y_label.clone(),
-        (MARGIN_PX, (top + bottom) / 2),
-        rotated,
-    ))
-    .map_err(&err)?;
+    let below = ((left + right) / 2, h - MARGIN_PX);
+    put_text(
+        &body,
+        &params.frame.x_label,
+        below,
+        &label,
+        (HPos::Center, VPos::Bottom),
+    )?;
+    let rotated = label.transform(FontTransform::Rotate270);
+    let beside = (MARGIN_PX, (top + bottom) / 2);
+    put_text(
+        &body,
+        &params.frame.y_label,
+        beside,
+        &rotated,
+        (HPos::Center, VPos::Top),
+    )?;
     draw_colour_bar(
         &body,
         params,
@@ -225,24 +217,37 @@ fn draw_colour_bar(
     for k in 0..BAR_TICKS {
         let f = k as f64 / (BAR_TICKS - 1) as f64;
         let y = bottom - (f * f64::from(span)).round() as i32;
-        let at = Pos::new(HPos::Left, VPos::Center);
-        area.draw(&Text::new(
-            super::axes::tick_label(lo + f * (hi - lo)),
+        let value = super::axes::tick_label(lo + f * (hi - lo));
+        put_text(
+            area,
+            &value,
             (x0 + BAR_PX + 6, y),
-            tick.clone().pos(at),
-        ))
-        .map_err(&err)?;
+            tick,
+            (HPos::Left, VPos::Center),
+        )?;
     }
-    let rotated = tick
-        .clone()
-        .transform(FontTransform::Rotate90)
-        .pos(Pos::new(HPos::Center, VPos::Top));
-    area.draw(&Text::new(
-        params.colour_label.clone(),
-        (x0 + BAR_PANEL_PX - 2 * LABEL_GAP_PX - 4, (top + bottom) / 2),
-        rotated,
-    ))
-    .map_err(&err)
+    let rotated = tick.transform(FontTransform::Rotate90);
+    let beside = (x0 + BAR_PANEL_PX - 2 * LABEL_GAP_PX - 4, (top + bottom) / 2);
+    put_text(
+        area,
+        &params.colour_label,
+        beside,
+        &rotated,
+        (HPos::Center, VPos::Top),
+    )
+}
+
+/// Draws `text` at `at` (px) in `style`, anchored at `at` by its (`h`, `v`) point.
+fn put_text(
+    area: &Area<'_>,
+    text: &str,
+    at: (i32, i32),
+    style: &TextStyle<'_>,
+    (h, v): (HPos, VPos),
+) -> Result<(), ReportError> {
+    let style = style.pos(Pos::new(h, v));
+    area.draw(&Text::new(text, at, style))
+        .map_err(ReportError::draw(CHART))
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::axes::{self, GridLines, XAxis};
+use super::axes::{self, XAxis};
 use super::envelope;
 use super::png::{self, Area};
 use super::style::{self, Frame, ANNOTATION_PX};
@@ -230,13 +230,12 @@ fn draw(
     let free = (1.0 - reserved_px / plot_h).max(0.3);
     let y_hi = y_lo + (hi - y_lo).max(f64::MIN_POSITIVE) / free;
 
-    let mut chart = axes::build(&body, x_range, (y_lo, y_hi), XAxis::Labelled, CHART)?;
     let frame = &params.frame;
-    axes::draw_mesh(
-        &mut chart,
+    let mut chart = axes::gridded(
+        &body,
+        (x_range, (y_lo, y_hi)),
         (&frame.x_label, &frame.y_label),
         XAxis::Labelled,
-        GridLines::Shown,
         CHART,
     )?;
 

@@ -4,7 +4,7 @@
 
 use plotters::prelude::*;
 
-use super::axes::{self, GridLines, LegendPosition, XAxis};
+use super::axes::{self, LegendPosition, XAxis};
 use super::lines::{self, Stroke};
 use super::png::{self, Area};
 use super::style::{self, Frame};
@@ -177,14 +177,8 @@ fn draw_panel(
     y_label: &str,
     x_axis: XAxis,
 ) -> Result<(), ReportError> {
-    let mut chart = axes::build(area, x_range, y_range, x_axis, CHART)?;
-    axes::draw_mesh(
-        &mut chart,
-        (&params.frame.x_label, y_label),
-        x_axis,
-        GridLines::Shown,
-        CHART,
-    )?;
+    let labels = (params.frame.x_label.as_str(), y_label);
+    let mut chart = axes::gridded(area, (x_range, y_range), labels, x_axis, CHART)?;
     let r = MARKER_PX;
     for s in series {
         let colour = style::colour(s.colour);

@@ -3,7 +3,7 @@
 
 use plotters::prelude::*;
 
-use super::axes::{self, GridLines, XAxis};
+use super::axes::{self, XAxis};
 use super::envelope;
 use super::png::{self, Area};
 use super::style::{self, Frame, ANNOTATION_PX};
@@ -130,14 +130,9 @@ fn draw_panel(
         .expect("validated: at least 2 samples");
     let y_range = style::padded(lo, hi, 0.05);
 
-    let mut chart = axes::build(panel, x_range, y_range, x_axis, CHART)?;
-    axes::draw_mesh(
-        &mut chart,
-        (&params.frame.x_label, &params.frame.y_label),
-        x_axis,
-        GridLines::Shown,
-        CHART,
-    )?;
+    let frame = &params.frame;
+    let labels = (frame.x_label.as_str(), frame.y_label.as_str());
+    let mut chart = axes::gridded(panel, (x_range, y_range), labels, x_axis, CHART)?;
     let line = style::colour(0).stroke_width(1);
     if samples.len() <= 2 * width_px {
         // Sparse enough to draw every segment.
