@@ -19,9 +19,29 @@ pub(super) struct RecordPlace<'a> {
     pub first_column: usize,
 }
 
+/// A sample type a record can hold.
+pub(super) trait Value: Copy + Into<f64> {
+    /// Neither NaN nor infinite, tested in the type's own width.
+    fn is_finite_value(self) -> bool;
+}
+
+impl Value for f32 {
+    #[inline(always)]
+    fn is_finite_value(self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl Value for f64 {
+    #[inline(always)]
+    fn is_finite_value(self) -> bool {
+        self.is_finite()
+    }
+}
+
 /// Checks that `values` has `expected` entries, all finite.
 #[inline]
-pub(super) fn check_record<T: Copy + Into<f64>>(
+pub(super) fn check_record<T: Value>(
     place: RecordPlace<'_>,
     values: &[T],
     expected: usize,
@@ -35,18 +55,13 @@ pub(super) fn check_record<T: Copy + Into<f64>>(
             expected,
         });
     }
-    let first_bad = values
-        .iter()
-        .map(|&v| v.into())
-        .enumerate()
-        .find(|(_, v)| !v.is_finite());
-    if let Some((i, value)) = first_bad {
+    if let Some(i) = values.iter().position(|v| !v.is_finite_value()) {
         return Err(WriteError::NonFinite {
             path: place.path.to_path_buf(),
             what: place.what,
             index: place.index,
             column: place.first_column + i,
-            value,
+            value: values[i].into(),
         });
     }
     Ok(())

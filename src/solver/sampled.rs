@@ -121,14 +121,30 @@ where
     S: OdeSystem<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
+    let run = Run {
+        method,
+        y0,
+        t0_s,
+        fs_hz,
+        n_samples,
+    };
     match CodePath::fastest() {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: a `CodePath::Avx2` exists only on a CPU that reports AVX2.
-        CodePath::Avx2(_) => unsafe {
-            integrate_avx2(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
-        },
-        CodePath::Portable => integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample),
+        CodePath::Avx2(_) => unsafe { integrate_avx2(system, run, on_sample) },
+        CodePath::Portable => integrate(system, run, on_sample),
     }
+}
+
+/// One run's settings, as [`integrate_sampled`] takes them, handed on to
+/// whichever compiled copy of its body runs.
+#[derive(Clone, Copy)]
+struct Run<'m, const N: usize> {
+    method: &'m Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
 }
 
 /// [`integrate_sampled`]'s body compiled for AVX2, so that the stage
@@ -142,18 +158,14 @@ where
 #[target_feature(enable = "avx2")]
 unsafe fn integrate_avx2<S, const N: usize, F, E>(
     system: &S,
-    method: &Method,
-    y0: [f64; N],
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
+    run: Run<'_, N>,
     on_sample: F,
 ) -> Result<Stats, SolverError<E>>
 where
     S: OdeSystem<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
-    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+    integrate(system, run, on_sample)
 }
 
 /// The body of [`integrate_sampled`], inlined (with the steppers and the
@@ -161,17 +173,20 @@ where
 #[inline(always)]
 fn integrate<S, const N: usize, F, E>(
     system: &S,
-    method: &Method,
-    y0: [f64; N],
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
+    run: Run<'_, N>,
     on_sample: F,
 ) -> Result<Stats, SolverError<E>>
 where
     S: OdeSystem<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
+    let Run {
+        method,
+        y0,
+        t0_s,
+        fs_hz,
+        n_samples,
+    } = run;
     let grid = Grid::new(t0_s, fs_hz, n_samples)?;
     let bound = check_runaway(method.runaway_bound())?;
     let mut tally = Tally::new();
@@ -295,12 +310,18 @@ mod tests {
                         out.push((s.y[0].to_bits(), s.dydt[1].to_bits()));
                         Ok(())
                     };
-                    let y0 = [1e-3, 0.0];
+                    let run = Run {
+                        method: &method,
+                        y0: [1e-3, 0.0],
+                        t0_s: 0.0,
+                        fs_hz: 3000.0,
+                        n_samples: 3000,
+                    };
                     let stats = if avx2 {
                         // SAFETY: checked above.
-                        unsafe { integrate_avx2(&Driven, &method, y0, 0.0, 3000.0, 3000, sink) }
+                        unsafe { integrate_avx2(&Driven, run, sink) }
                     } else {
-                        integrate(&Driven, &method, y0, 0.0, 3000.0, 3000, sink)
+                        integrate(&Driven, run, sink)
                     }
                     .expect("integrates");
                     (out, stats)
