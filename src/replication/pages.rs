@@ -9,7 +9,7 @@ use crate::case::{Case, CheckKind, Metric};
 use crate::model::Variant;
 use crate::report::html::{index_page, write_html, Heading, Page, ResultRow, SearchCells, Status};
 use crate::report::{
-    sweep, write_png, Frame, LegendPosition, Marker, Stroke, SweepChart, SweepSeries,
+    sweep, write_png, Frame, LegendPosition, Marker, Series, Stroke, SweepChart, SweepSeries,
 };
 
 fn report_err(e: crate::report::ReportError) -> ReplicationError {
@@ -125,15 +125,17 @@ fn sweep_chart(case: &Case, outcome: &CaseOutcome) -> Result<Option<Vec<u8>>, Re
             .zip(&names)
             .enumerate()
             .map(|(i, (d, n))| SweepSeries {
-                name: n,
-                x: &d.size_mm,
-                y: y(d),
+                line: Series {
+                    name: n,
+                    x: &d.size_mm,
+                    y: y(d),
+                    stroke,
+                },
                 marker: if i == 0 {
                     Marker::Circle
                 } else {
                     Marker::Square
                 },
-                stroke,
                 colour: i + 1,
             })
             .collect()

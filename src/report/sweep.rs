@@ -5,7 +5,7 @@
 use plotters::prelude::*;
 
 use super::axes::{self, LegendPosition, XAxis};
-use super::lines::{self, Stroke};
+use super::lines;
 use super::png::{self, Area};
 use super::style::{self, Frame};
 use super::ReportError;
@@ -29,16 +29,12 @@ pub enum Marker {
 /// One series of a sweep.
 #[derive(Debug, Clone, Copy)]
 pub struct SweepSeries<'a> {
-    /// Legend entry (`"outer race, ours"`); empty for none.
-    pub name: &'a str,
-    /// Swept parameter values, in the x axis' unit.
-    pub x: &'a [f64],
-    /// Results, in the panel's y unit; same length as `x`.
-    pub y: &'a [f64],
+    /// The points and the line joining them: legend entry (`"outer race,
+    /// ours"`, empty for none), swept parameter values in the x axis' unit,
+    /// results in the panel's y unit, stroke.
+    pub line: lines::Series<'a>,
     /// Marker at each point.
     pub marker: Marker,
-    /// Line joining the points.
-    pub stroke: Stroke,
     /// Colour index into [`super::PALETTE`]: give "paper" and "ours" of one
     /// case the same colour and different strokes/markers.
     pub colour: usize,
@@ -120,15 +116,7 @@ pub fn sweep(
 }
 
 fn ranges(series: &[SweepSeries<'_>]) -> Result<lines::Ranges, ReportError> {
-    let as_lines: Vec<lines::Series<'_>> = series
-        .iter()
-        .map(|s| lines::Series {
-            name: s.name,
-            x: s.x,
-            y: s.y,
-            stroke: s.stroke,
-        })
-        .collect();
+    let as_lines: Vec<lines::Series<'_>> = series.iter().map(|s| s.line).collect();
     let (x, y) = lines::validate_series(CHART, &as_lines)?;
     // Sweeps are read against zero (a ratio, a level): include it when the
     // data are all of one sign and not far from it.
@@ -146,18 +134,18 @@ fn ranges(series: &[SweepSeries<'_>]) -> Result<lines::Ranges, ReportError> {
 macro_rules! markers_and_legend {
     ($chart:expr, $s:expr, $colour:expr, $shape:expr) => {{
         let shape = $shape;
-        let points = $s.x.iter().copied().zip($s.y.iter().copied());
+        let points = $s.line.x.iter().copied().zip($s.line.y.iter().copied());
         $chart
             .draw_series(points.map(|p| EmptyElement::at(p) + shape((0, 0))))
             .map_err(ReportError::draw(CHART))?;
-        if !$s.name.is_empty() {
-            let (g0, g1) = lines::legend_gap($s.stroke);
+        if !$s.line.name.is_empty() {
+            let (g0, g1) = lines::legend_gap($s.line.stroke);
             let line = $colour.stroke_width(lines::LINE_PX);
             let end = lines::LEGEND_LINE_PX;
             $chart
                 .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
                 .map_err(ReportError::draw(CHART))?
-                .label($s.name)
+                .label($s.line.name)
                 .legend(move |xy| {
                     EmptyElement::at(xy)
                         + PathElement::new(vec![(0, 0), (g0, 0)], line)
@@ -182,13 +170,7 @@ fn draw_panel(
     let r = MARKER_PX;
     for s in series {
         let colour = style::colour(s.colour);
-        let as_line = lines::Series {
-            name: s.name,
-            x: s.x,
-            y: s.y,
-            stroke: s.stroke,
-        };
-        lines::draw_one(&mut chart, &as_line, colour, x_range)?;
+        lines::draw_one(&mut chart, &s.line, colour, x_range)?;
         let fill = colour.filled();
         let thick = colour.stroke_width(2);
         match s.marker {
@@ -219,7 +201,7 @@ fn draw_panel(
             }),
         }
     }
-    if series.iter().any(|s| !s.name.is_empty()) {
+    if series.iter().any(|s| !s.line.name.is_empty()) {
         axes::draw_legend(&mut chart, params.legend, CHART)?;
     }
     Ok(())

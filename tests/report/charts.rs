@@ -324,11 +324,13 @@ fn sweep_with_lower_panel() {
         legend: LegendPosition::UpperLeft,
     };
     let s = |name, y: &'static [f64], marker, stroke, colour| SweepSeries {
-        name,
-        x: &SIZE_MM,
-        y,
+        line: Series {
+            name,
+            x: &SIZE_MM,
+            y,
+            stroke,
+        },
         marker,
-        stroke,
         colour,
     };
     let upper = [
