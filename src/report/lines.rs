@@ -67,9 +67,9 @@ const DASH_PX: (u32, u32) = (8, 5);
 /// the plot has pixel columns (and non-decreasing x) are drawn as their
 /// min/max envelope, which looks the same and costs O(n).
 pub fn lines(params: &LinesChart, series: &[Series<'_>]) -> Result<Vec<u8>, ReportError> {
-    let (x_range, y_range) = validate(params, series)?;
+    let ranges = validate(params, series)?;
     png::render(CHART, params.frame.size, |root| {
-        draw(root, params, series, x_range, y_range)
+        draw(root, params, series, ranges)
     })
 }
 
@@ -149,8 +149,7 @@ fn draw(
     root: &Area<'_>,
     params: &LinesChart,
     series: &[Series<'_>],
-    x_range: (f64, f64),
-    y_range: (f64, f64),
+    (x_range, y_range): Ranges,
 ) -> Result<(), ReportError> {
     let body = axes::titled(root, &params.frame.title, CHART)?;
     let frame = &params.frame;

@@ -136,6 +136,11 @@ where
     }
 }
 
+/// Where the driver's samples go: [`integrate_sampled`]'s `on_sample`.
+trait SampleSink<const N: usize, E>: FnMut(Sample<'_, N>) -> Result<(), E> {}
+
+impl<const N: usize, E, F: FnMut(Sample<'_, N>) -> Result<(), E>> SampleSink<N, E> for F {}
+
 /// One run's settings, as [`integrate_sampled`] takes them, handed on to
 /// whichever compiled copy of its body runs.
 #[derive(Clone, Copy)]
@@ -156,30 +161,22 @@ struct Run<'m, const N: usize> {
 /// The CPU must support AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn integrate_avx2<S, const N: usize, F, E>(
+unsafe fn integrate_avx2<S: OdeSystem<N>, const N: usize, E>(
     system: &S,
     run: Run<'_, N>,
-    on_sample: F,
-) -> Result<Stats, SolverError<E>>
-where
-    S: OdeSystem<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
+    on_sample: impl SampleSink<N, E>,
+) -> Result<Stats, SolverError<E>> {
     integrate(system, run, on_sample)
 }
 
 /// The body of [`integrate_sampled`], inlined (with the steppers and the
 /// sample loop) into each compiled copy.
 #[inline(always)]
-fn integrate<S, const N: usize, F, E>(
+fn integrate<S: OdeSystem<N>, const N: usize, E>(
     system: &S,
     run: Run<'_, N>,
-    on_sample: F,
-) -> Result<Stats, SolverError<E>>
-where
-    S: OdeSystem<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
+    on_sample: impl SampleSink<N, E>,
+) -> Result<Stats, SolverError<E>> {
     let Run {
         method,
         y0,
@@ -222,18 +219,13 @@ where
 
 /// The sample loop shared by every method (monomorphised per method).
 #[inline(always)]
-fn drive<S, const N: usize, T, F, E>(
+fn drive<S: OdeSystem<N>, const N: usize, E>(
     system: &S,
-    mut stepper: T,
+    mut stepper: impl Stepper<N>,
     grid: &Grid,
     tally: &mut Tally,
-    mut on_sample: F,
-) -> Result<(), SolverError<E>>
-where
-    S: OdeSystem<N>,
-    T: Stepper<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
+    mut on_sample: impl SampleSink<N, E>,
+) -> Result<(), SolverError<E>> {
     let mut pending = PendingSamples::new();
     let mut k = 0;
     // Before the first step the stepper's "current step" is the point t₀,
