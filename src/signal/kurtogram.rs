@@ -76,15 +76,17 @@ impl Kurtogram {
     }
 }
 
-/// The two half-band filters, and the code path their splits run on.
+/// The two half-band filters, the code path their splits run on, and the
+/// deepest level the tree of splits goes to.
 struct Bank {
     lo: Vec<Complex<f64>>,
     hi: Vec<Complex<f64>>,
     path: CodePath,
+    last: usize,
 }
 
 impl Bank {
-    fn new(path: CodePath) -> Self {
+    fn new(path: CodePath, last: usize) -> Self {
         // Cutoff r/8 (0.25 of Nyquist): modulated to r/8 and 3r/8 the two
         // filters meet at −6 dB at r/4 and cover [0, r/2] between them.
         let proto = prototype_lowpass(PROTOTYPE_TAPS, 0.25);
@@ -106,6 +108,7 @@ impl Bank {
             lo: reversed(modulate(0.125)),
             hi: reversed(modulate(0.375)),
             path,
+            last,
         }
     }
 }
@@ -263,15 +266,8 @@ fn kurtosis_of_sums(mut m2: f64, mut m4: f64, n: f64) -> f64 {
     m4 / (m2 * m2) - 2.0
 }
 
-fn descend(
-    node: &[Complex<f64>],
-    level: usize,
-    index: usize,
-    bank: &Bank,
-    last: usize,
-    out: &mut [Vec<f64>],
-) {
-    if level > last {
+fn descend(node: &[Complex<f64>], level: usize, index: usize, bank: &Bank, out: &mut [Vec<f64>]) {
+    if level > bank.last {
         return;
     }
     for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
@@ -279,7 +275,7 @@ fn descend(
         split(bank.path, node, h, shift, &mut c);
         let i = 2 * index + child;
         out[level - 1][i] = complex_kurtosis(&c);
-        descend(&c, level + 1, i, bank, last, out);
+        descend(&c, level + 1, i, bank, out);
     }
 }
 
@@ -301,12 +297,12 @@ fn kurtogram_on(path: CodePath, x: &[f64], fs_hz: f64, limits: KurtogramLimits) 
         }
         last += 1;
     }
-    let bank = Bank::new(path);
+    let bank = Bank::new(path, last);
     let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
     // Level 1 from the real record directly (half the multiplications);
     // the children's kurtosis removes their own means.
     for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
-        level_one(x, h, shift, child, &bank, last, &mut kurtosis);
+        level_one(x, h, shift, child, &bank, &mut kurtosis);
     }
     let mut best = (1usize, 0usize);
     let mut best_k = f64::NEG_INFINITY;

@@ -29,7 +29,6 @@ pub(super) fn level_one(
     shift: bool,
     child: usize,
     bank: &Bank,
-    last: usize,
     kurtosis: &mut [Vec<f64>],
 ) {
     let l = h.len();
@@ -40,13 +39,13 @@ pub(super) fn level_one(
     };
     if n_node == 0 {
         kurtosis[0][child] = 0.0;
-        descend(&[], 2, child, bank, last, kurtosis);
+        descend(&[], 2, child, bank, kurtosis);
         return;
     }
     let n = n_node as f64;
     let mut chunks = Chunks::new(bank.path, x, h, shift, n_node);
     let mut part = Vec::new();
-    let descending = last >= 2;
+    let descending = bank.last >= 2;
     // The children's length when split from the whole node.
     let n_child = if n_node < l { 0 } else { (n_node - l) / 2 + 1 };
 
@@ -61,7 +60,7 @@ pub(super) fn level_one(
     });
     let mean = sum / n;
     if descending {
-        finish_child(lower, 2 * child, bank, last, kurtosis);
+        finish_child(lower, 2 * child, bank, kurtosis);
     }
 
     // Pass 2: the central moments, and the upper child.
@@ -79,20 +78,14 @@ pub(super) fn level_one(
     });
     kurtosis[0][child] = kurtosis_of_sums(m2, m4, n);
     if descending {
-        finish_child(upper, 2 * child + 1, bank, last, kurtosis);
+        finish_child(upper, 2 * child + 1, bank, kurtosis);
     }
 }
 
 /// The level-2 node at `index`: its kurtosis, then its subtree.
-fn finish_child(
-    node: Vec<Complex<f64>>,
-    index: usize,
-    bank: &Bank,
-    last: usize,
-    kurtosis: &mut [Vec<f64>],
-) {
+fn finish_child(node: Vec<Complex<f64>>, index: usize, bank: &Bank, kurtosis: &mut [Vec<f64>]) {
     kurtosis[1][index] = super::complex_kurtosis(&node);
-    descend(&node, 3, index, bank, last, kurtosis);
+    descend(&node, 3, index, bank, kurtosis);
 }
 
 /// Appends the child outputs a chunk (with its tail) determines, by way of

@@ -40,8 +40,8 @@ fn blocked_split_has_the_bits_of_one_output_at_a_time() {
 fn blocked_split_matches_on(path: CodePath) {
     let name = path.name();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-    let bank = Bank::new(path);
-    // Lengths around whole blocks and below one filter.
+    let bank = Bank::new(path, 1); // only its filters are used here
+                                   // Lengths around whole blocks and below one filter.
     for n in [0, 5, 16, 17, 18, 23, 24, 25, 31, 1000, 1001, 1003] {
         let x: Vec<Complex<f64>> = (0..n)
             .map(|_| Complex::new(gaussian(&mut rng), gaussian(&mut rng)))
@@ -144,13 +144,13 @@ fn every_code_path_gives_the_portable_kurtogram_bit_for_bit() {
 
 /// The whole-node computation the streamed first level replaces.
 fn whole_node_kurtogram(x: &[f64], last: usize) -> Vec<Vec<f64>> {
-    let bank = Bank::new(CodePath::fastest());
+    let bank = Bank::new(CodePath::fastest(), last);
     let mut kurtosis: Vec<Vec<f64>> = (1..=last).map(|k| vec![0.0; 1 << k]).collect();
     for (child, h, shift) in [(0usize, &bank.lo, false), (1, &bank.hi, true)] {
         let mut c = Vec::new();
         split(bank.path, x, h, shift, &mut c);
         kurtosis[0][child] = complex_kurtosis(&c);
-        descend(&c, 2, child, &bank, last, &mut kurtosis);
+        descend(&c, 2, child, &bank, &mut kurtosis);
     }
     kurtosis
 }
