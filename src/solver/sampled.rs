@@ -121,14 +121,35 @@ where
     S: OdeSystem<N>,
     F: FnMut(Sample<'_, N>) -> Result<(), E>,
 {
+    let run = Run {
+        method,
+        y0,
+        t0_s,
+        fs_hz,
+        n_samples,
+    };
     match CodePath::fastest() {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: a `CodePath::Avx2` exists only on a CPU that reports AVX2.
-        CodePath::Avx2(_) => unsafe {
-            integrate_avx2(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
-        },
-        CodePath::Portable => integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample),
+        CodePath::Avx2(_) => unsafe { integrate_avx2(system, run, on_sample) },
+        CodePath::Portable => integrate(system, run, on_sample),
     }
+}
+
+/// Where the driver's samples go: [`integrate_sampled`]'s `on_sample`.
+trait SampleSink<const N: usize, E>: FnMut(Sample<'_, N>) -> Result<(), E> {}
+
+impl<const N: usize, E, F: FnMut(Sample<'_, N>) -> Result<(), E>> SampleSink<N, E> for F {}
+
+/// One run's settings, as [`integrate_sampled`] takes them, handed on to
+/// whichever compiled copy of its body runs.
+#[derive(Clone, Copy)]
+struct Run<'m, const N: usize> {
+    method: &'m Method,
+    y0: [f64; N],
+    t0_s: f64,
+    fs_hz: f64,
+    n_samples: usize,
 }
 
 /// [`integrate_sampled`]'s body compiled for AVX2, so that the stage
@@ -140,38 +161,29 @@ where
 /// The CPU must support AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn integrate_avx2<S, const N: usize, F, E>(
+unsafe fn integrate_avx2<S: OdeSystem<N>, const N: usize, E>(
     system: &S,
-    method: &Method,
-    y0: [f64; N],
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
-    on_sample: F,
-) -> Result<Stats, SolverError<E>>
-where
-    S: OdeSystem<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
-    integrate(system, method, y0, t0_s, fs_hz, n_samples, on_sample)
+    run: Run<'_, N>,
+    on_sample: impl SampleSink<N, E>,
+) -> Result<Stats, SolverError<E>> {
+    integrate(system, run, on_sample)
 }
 
 /// The body of [`integrate_sampled`], inlined (with the steppers and the
 /// sample loop) into each compiled copy.
 #[inline(always)]
-fn integrate<S, const N: usize, F, E>(
+fn integrate<S: OdeSystem<N>, const N: usize, E>(
     system: &S,
-    method: &Method,
-    y0: [f64; N],
-    t0_s: f64,
-    fs_hz: f64,
-    n_samples: usize,
-    on_sample: F,
-) -> Result<Stats, SolverError<E>>
-where
-    S: OdeSystem<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
+    run: Run<'_, N>,
+    on_sample: impl SampleSink<N, E>,
+) -> Result<Stats, SolverError<E>> {
+    let Run {
+        method,
+        y0,
+        t0_s,
+        fs_hz,
+        n_samples,
+    } = run;
     let grid = Grid::new(t0_s, fs_hz, n_samples)?;
     let bound = check_runaway(method.runaway_bound())?;
     let mut tally = Tally::new();
@@ -207,18 +219,13 @@ where
 
 /// The sample loop shared by every method (monomorphised per method).
 #[inline(always)]
-fn drive<S, const N: usize, T, F, E>(
+fn drive<S: OdeSystem<N>, const N: usize, E>(
     system: &S,
-    mut stepper: T,
+    mut stepper: impl Stepper<N>,
     grid: &Grid,
     tally: &mut Tally,
-    mut on_sample: F,
-) -> Result<(), SolverError<E>>
-where
-    S: OdeSystem<N>,
-    T: Stepper<N>,
-    F: FnMut(Sample<'_, N>) -> Result<(), E>,
-{
+    mut on_sample: impl SampleSink<N, E>,
+) -> Result<(), SolverError<E>> {
     let mut pending = PendingSamples::new();
     let mut k = 0;
     // Before the first step the stepper's "current step" is the point t₀,
@@ -295,12 +302,18 @@ mod tests {
                         out.push((s.y[0].to_bits(), s.dydt[1].to_bits()));
                         Ok(())
                     };
-                    let y0 = [1e-3, 0.0];
+                    let run = Run {
+                        method: &method,
+                        y0: [1e-3, 0.0],
+                        t0_s: 0.0,
+                        fs_hz: 3000.0,
+                        n_samples: 3000,
+                    };
                     let stats = if avx2 {
                         // SAFETY: checked above.
-                        unsafe { integrate_avx2(&Driven, &method, y0, 0.0, 3000.0, 3000, sink) }
+                        unsafe { integrate_avx2(&Driven, run, sink) }
                     } else {
-                        integrate(&Driven, &method, y0, 0.0, 3000.0, 3000, sink)
+                        integrate(&Driven, run, sink)
                     }
                     .expect("integrates");
                     (out, stats)
