@@ -5,6 +5,8 @@ pub mod bearing;
 pub mod case;
 pub mod diagnosis;
 mod error;
+#[cfg(test)]
+mod fixtures;
 pub mod io;
 #[cfg(test)]
 mod labels;

@@ -47,6 +47,7 @@ pub fn squared_envelope(x: &[f64], planner: &mut Planner) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fixtures::AmTone;
 
     /// An AM tone with a whole number of cycles has an exactly known
     /// envelope; only rounding separates the FFT result from it.
@@ -54,19 +55,13 @@ mod tests {
 
     #[test]
     fn am_tone_has_its_modulation_as_envelope() {
+        // 512 and 8 cycles over the record: both on exact bins.
         let n = 4096;
-        let (fc, fm, m) = (512.0, 8.0, 0.6);
-        let x: Vec<f64> = (0..n)
-            .map(|i| {
-                let t = i as f64 / n as f64;
-                (1.0 + m * (std::f64::consts::TAU * fm * t).cos())
-                    * (std::f64::consts::TAU * fc * t).cos()
-            })
-            .collect();
-        let se = squared_envelope(&x, &mut Planner::new());
+        let tone = AmTone::new(512.0, 8.0, 0.6);
+        let fs_hz = n as f64;
+        let se = squared_envelope(&tone.samples(n, fs_hz), &mut Planner::new());
         for (i, &v) in se.iter().enumerate() {
-            let t = i as f64 / n as f64;
-            let env = 1.0 + m * (std::f64::consts::TAU * fm * t).cos();
+            let env = tone.envelope(i as f64 / fs_hz);
             assert!((v - env * env).abs() < ENVELOPE_TOL, "sample {i}");
         }
     }

@@ -62,6 +62,7 @@ pub fn band_envelope(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fixtures::AmTone;
     use crate::signal::analytic::squared_envelope;
 
     /// Agreement with the record-length FFT-Hilbert envelope of the
@@ -75,13 +76,10 @@ mod tests {
         let fs = 48_000.0;
         let n = 40_000;
         // A 6 kHz carrier, 60 % modulated at 37 Hz, plus an out-of-band tone.
+        let tone = AmTone::new(6_000.0, 37.0, 0.6);
         let x: Vec<f64> = (0..n)
-            .map(|i| {
-                let t = i as f64 / fs;
-                (1.0 + 0.6 * (std::f64::consts::TAU * 37.0 * t).cos())
-                    * (std::f64::consts::TAU * 6_000.0 * t).cos()
-                    + 0.8 * (std::f64::consts::TAU * 1_000.0 * t).sin()
-            })
+            .map(|i| i as f64 / fs)
+            .map(|t| tone.at(t) + 0.8 * (std::f64::consts::TAU * 1_000.0 * t).sin())
             .collect();
         let band = BandPass::new(4_500.0, 7_500.0, fs).unwrap();
         let mut planner = Planner::new();
@@ -103,8 +101,7 @@ mod tests {
         assert!((env.band_rms - rms).abs() < 1e-12 * rms.max(1.0));
         // And the known envelope itself, (1 + 0.6 cos)², within the leakage.
         for i in (margin..n - margin).step_by(97) {
-            let t = i as f64 / fs;
-            let truth = (1.0 + 0.6 * (std::f64::consts::TAU * 37.0 * t).cos()).powi(2);
+            let truth = tone.envelope(i as f64 / fs).powi(2);
             assert!(
                 (env.squared_envelope[i] - truth).abs() < 0.05 * 2.56,
                 "sample {i}"

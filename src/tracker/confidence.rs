@@ -128,21 +128,31 @@ pub(crate) fn track_warnings(track: &SpeedTrack, opts: &TrackerOptions) -> Vec<S
             100.0 * (1.0 - confident)
         ));
     }
-    let below = share(RowFlag::BelowRange);
-    if below > 0.0 {
-        out.push(format!(
-            "{:.0} % of the record looks slower than the lowest speed looked for (`min_rpm` = {} rpm), or at rest",
-            100.0 * below,
-            opts.min_rpm
-        ));
-    }
-    let above = share(RowFlag::AboveRange);
-    if above > 0.0 {
-        out.push(format!(
-            "{:.0} % of the record looks faster than the highest speed looked for (`max_rpm` = {} rpm)",
-            100.0 * above,
-            opts.max_rpm
-        ));
+    // Rows out of range, each side: its flag, its words, its option.
+    let sides = [
+        (
+            RowFlag::BelowRange,
+            "slower than the lowest",
+            "min_rpm",
+            opts.min_rpm,
+            ", or at rest",
+        ),
+        (
+            RowFlag::AboveRange,
+            "faster than the highest",
+            "max_rpm",
+            opts.max_rpm,
+            "",
+        ),
+    ];
+    for (flag, looks, key, limit_rpm, also) in sides {
+        let part = share(flag);
+        if part > 0.0 {
+            out.push(format!(
+                "{:.0} % of the record looks {looks} speed looked for (`{key}` = {limit_rpm} rpm){also}",
+                100.0 * part
+            ));
+        }
     }
     out
 }

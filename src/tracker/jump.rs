@@ -193,39 +193,36 @@ mod tests {
         out
     }
 
-    #[test]
-    fn the_phase_of_the_lines_locates_a_step_between_frames() {
-        let order = 7.08;
-        let jump_s = 1.0137;
-        let env = stepped_train(order, jump_s);
+    /// Order and time of the step in the tests' impact train.
+    const ORDER: f64 = 7.08;
+    const JUMP_S: f64 = 1.0137;
+
+    /// Locates the step of the [`stepped_train`] at [`ORDER`], with the
+    /// laws either side (2000 and 1600 rpm) scaled by `before_factor` and
+    /// `after_factor`.
+    fn locate_step(before_factor: f64, after_factor: f64) -> Located {
+        let env = stepped_train(ORDER, JUMP_S);
         let signal = JumpSignal {
             envelope: &env,
             rate_hz: 8000.0,
-            orders: &[order, 2.0 * order],
+            orders: &[ORDER, 2.0 * ORDER],
         };
-        let before = |_: f64| 2000.0;
-        let after = |_: f64| 1600.0;
-        let t = locate(&signal, &before, &after, (0.9, 1.1), 0.15)
-            .unwrap()
-            .time_s;
-        assert!((t - jump_s).abs() < CLEAN_TOL_S, "located at {t}");
+        let before = |_: f64| 2000.0 * before_factor;
+        let after = |_: f64| 1600.0 * after_factor;
+        locate(&signal, &before, &after, (0.9, 1.1), 0.15).unwrap()
+    }
+
+    #[test]
+    fn the_phase_of_the_lines_locates_a_step_between_frames() {
+        let t = locate_step(1.0, 1.0).time_s;
+        assert!((t - JUMP_S).abs() < CLEAN_TOL_S, "located at {t}");
     }
 
     #[test]
     fn laws_a_few_per_cent_off_still_locate_the_step() {
-        let order = 7.08;
-        let jump_s = 1.0137;
-        let env = stepped_train(order, jump_s);
-        let signal = JumpSignal {
-            envelope: &env,
-            rate_hz: 8000.0,
-            orders: &[order, 2.0 * order],
-        };
-        let before = |_: f64| 2000.0 * 1.03;
-        let after = |_: f64| 1600.0 * 0.97;
-        let got = locate(&signal, &before, &after, (0.9, 1.1), 0.15).unwrap();
+        let got = locate_step(1.03, 0.97);
         assert!(
-            (got.time_s - jump_s).abs() < SCALED_TOL_S,
+            (got.time_s - JUMP_S).abs() < SCALED_TOL_S,
             "located at {}",
             got.time_s
         );

@@ -211,21 +211,29 @@ mod tests {
         }
     }
 
+    /// The ramp and step tests' speed grid, 0–1990 rpm by 10 rpm, and
+    /// their rule: ≤ 30 rpm per frame at 0.01 per rpm, a discontinuity at
+    /// `jump_cost` (or none).
+    fn ten_rpm_grid(jump_cost: Option<f64>) -> (Vec<f64>, Transition) {
+        let speeds = (0..200).map(|j| 10.0 * j as f64).collect();
+        let rule = Transition {
+            max_step_rpm: 30.0,
+            penalty_per_rpm: 0.01,
+            jump_cost,
+        };
+        (speeds, rule)
+    }
+
     #[test]
     fn follows_a_ramp_and_respects_the_step_bound() {
-        let speeds: Vec<f64> = (0..200).map(|j| 10.0 * j as f64).collect();
+        // Out to the outlier and back costs 60, more than its 50.
+        let (speeds, rule) = ten_rpm_grid(Some(30.0));
         let frames = 50;
         let mut lik = vec![0.0f32; frames * 200];
         for f in 0..frames {
             lik[f * 200 + 20 + 2 * f] = 5.0; // ramp, 20 rpm per frame
             lik[f * 200 + 190] = if f == 25 { 50.0 } else { 0.0 }; // far outlier
         }
-        let rule = Transition {
-            max_step_rpm: 30.0,
-            penalty_per_rpm: 0.01,
-            // Out to the outlier and back costs 60, more than its 50.
-            jump_cost: Some(30.0),
-        };
         let path = viterbi(&lik, 200, 0, &speeds, rule);
         for (f, &j) in path.iter().enumerate() {
             assert_eq!(j, 20 + 2 * f, "frame {f}");
@@ -234,25 +242,20 @@ mod tests {
 
     /// A step of 400 rpm between frames 19 and 20, beyond the 30 rpm bound:
     /// followed with a discontinuity allowed, lost without.
-    fn stepped() -> (Vec<f64>, Vec<f32>) {
-        let speeds: Vec<f64> = (0..200).map(|j| 10.0 * j as f64).collect();
+    fn stepped() -> Vec<f32> {
         let frames = 40;
         let mut lik = vec![0.0f32; frames * 200];
         for f in 0..frames {
             let j = if f < 20 { 150 } else { 110 };
             lik[f * 200 + j] = 5.0;
         }
-        (speeds, lik)
+        lik
     }
 
     #[test]
     fn a_discontinuity_is_followed_at_its_cost() {
-        let (speeds, lik) = stepped();
-        let rule = Transition {
-            max_step_rpm: 30.0,
-            penalty_per_rpm: 0.01,
-            jump_cost: Some(10.0),
-        };
+        let (speeds, rule) = ten_rpm_grid(Some(10.0));
+        let lik = stepped();
         let path = viterbi(&lik, 200, 0, &speeds, rule);
         for (f, &j) in path.iter().enumerate() {
             assert_eq!(j, if f < 20 { 150 } else { 110 }, "frame {f}");
@@ -266,12 +269,8 @@ mod tests {
 
     #[test]
     fn without_a_discontinuity_the_step_is_smeared() {
-        let (speeds, lik) = stepped();
-        let rule = Transition {
-            max_step_rpm: 30.0,
-            penalty_per_rpm: 0.01,
-            jump_cost: None,
-        };
+        let (speeds, rule) = ten_rpm_grid(None);
+        let lik = stepped();
         let path = viterbi(&lik, 200, 0, &speeds, rule);
         let wrong = path
             .iter()

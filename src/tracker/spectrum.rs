@@ -187,6 +187,7 @@ fn edge_weight(f: f64, cut: f64, taper: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fixtures::AmTone;
 
     /// Round-off of FFT-based resampling of a band-limited tone, relative.
     const RESAMPLE_TOL: f64 = 1e-9;
@@ -219,23 +220,15 @@ mod tests {
 
     #[test]
     fn analytic_band_gives_the_envelope_of_an_am_tone() {
-        // x = (1 + 0.5 cos 2π·20 t) cos 2π·1000 t: envelope 1 + 0.5 cos 2π·20 t.
         let fs = 8000.0;
-        let n = 8000;
-        let x: Vec<f64> = (0..n)
-            .map(|i| {
-                let t = i as f64 / fs;
-                (1.0 + 0.5 * (std::f64::consts::TAU * 20.0 * t).cos())
-                    * (std::f64::consts::TAU * 1000.0 * t).cos()
-            })
-            .collect();
+        let tone = AmTone::new(1000.0, 20.0, 0.5);
+        let x = tone.samples(8000, fs);
         let mut rp = RealFftPlanner::new();
         let mut cp = FftPlanner::new();
         let s = Spectrum::of(&x, fs, &mut rp);
         let band = s.analytic_band(800.0, 1200.0, 50.0, 400.0, &mut cp);
         for (m, v) in band.samples.iter().enumerate() {
-            let t = m as f64 / band.rate_hz;
-            let want = 1.0 + 0.5 * (std::f64::consts::TAU * 20.0 * t).cos();
+            let want = tone.envelope(m as f64 / band.rate_hz);
             assert!((v.norm() - want).abs() < RESAMPLE_TOL, "m {m}");
         }
     }
