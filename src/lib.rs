@@ -14,6 +14,7 @@ pub mod model;
 pub mod reference;
 pub mod replication;
 pub mod report;
+pub mod rule;
 pub mod signal;
 pub mod simulation;
 pub mod solver;

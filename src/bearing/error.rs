@@ -1,5 +1,14 @@
 use std::path::PathBuf;
 
+impl From<crate::rule::Broken> for BearingError {
+    fn from(b: crate::rule::Broken) -> Self {
+        BearingError::InvalidGeometry {
+            field: b.field,
+            rule: b.rule,
+        }
+    }
+}
+
 /// Why a bearing could not be built from a preset name or a bearing file.
 #[derive(Debug, thiserror::Error)]
 pub enum BearingError {

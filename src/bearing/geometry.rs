@@ -1,6 +1,7 @@
 //! Rolling-element bearing geometry, in SI units.
 
 use super::BearingError;
+use crate::rule::{ensure, positive};
 
 /// The geometry that fixes a bearing's kinematics.
 ///
@@ -34,43 +35,40 @@ impl Geometry {
         pitch_diameter_m: f64,
         contact_angle_rad: f64,
     ) -> Result<Self, BearingError> {
-        let invalid = |field, rule: &str| BearingError::InvalidGeometry {
-            field,
-            rule: rule.to_string(),
-        };
-        if rollers < MIN_ROLLERS {
-            return Err(invalid("rollers", "must be at least 3"));
-        }
-        if !(roller_diameter_m.is_finite() && roller_diameter_m > 0.0) {
-            return Err(invalid("roller_diameter_mm", "must be a positive number"));
-        }
-        if !(pitch_diameter_m.is_finite() && pitch_diameter_m > 0.0) {
-            return Err(invalid("pitch_diameter_mm", "must be a positive number"));
-        }
-        if roller_diameter_m >= pitch_diameter_m {
-            return Err(invalid(
-                "roller_diameter_mm",
-                "must be smaller than pitch_diameter_mm",
-            ));
-        }
+        ensure(rollers >= MIN_ROLLERS, "rollers", "must be at least 3")?;
+        ensure(
+            positive(roller_diameter_m),
+            "roller_diameter_mm",
+            "must be a positive number",
+        )?;
+        ensure(
+            positive(pitch_diameter_m),
+            "pitch_diameter_mm",
+            "must be a positive number",
+        )?;
+        ensure(
+            roller_diameter_m < pitch_diameter_m,
+            "roller_diameter_mm",
+            "must be smaller than pitch_diameter_mm",
+        )?;
         // Neighbouring roller centres are 2·(D/2)·sin(π/N0) apart; closer than
         // one roller diameter and they would overlap.
         let spacing_m = pitch_diameter_m * (std::f64::consts::PI / rollers as f64).sin();
-        if roller_diameter_m > spacing_m {
-            return Err(invalid(
-                "rollers",
-                &format!(
-                    "{rollers} rollers of {:.3} mm do not fit on a {:.3} mm pitch circle",
-                    roller_diameter_m * 1e3,
-                    pitch_diameter_m * 1e3
-                ),
-            ));
-        }
-        if !(contact_angle_rad.is_finite()
-            && (0.0..std::f64::consts::FRAC_PI_2).contains(&contact_angle_rad))
-        {
-            return Err(invalid("contact_angle_deg", "must be in [0, 90) degrees"));
-        }
+        ensure(
+            roller_diameter_m <= spacing_m,
+            "rollers",
+            &format!(
+                "{rollers} rollers of {:.3} mm do not fit on a {:.3} mm pitch circle",
+                roller_diameter_m * 1e3,
+                pitch_diameter_m * 1e3
+            ),
+        )?;
+        ensure(
+            contact_angle_rad.is_finite()
+                && (0.0..std::f64::consts::FRAC_PI_2).contains(&contact_angle_rad),
+            "contact_angle_deg",
+            "must be in [0, 90) degrees",
+        )?;
         Ok(Self {
             rollers,
             roller_diameter_m,

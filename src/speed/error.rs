@@ -1,5 +1,14 @@
 use std::path::PathBuf;
 
+impl From<crate::rule::Broken> for SpeedError {
+    fn from(b: crate::rule::Broken) -> Self {
+        SpeedError::Invalid {
+            field: b.field,
+            rule: b.rule,
+        }
+    }
+}
+
 /// Why a speed profile could not be built.
 #[derive(Debug, thiserror::Error)]
 pub enum SpeedError {

@@ -2,6 +2,7 @@
 //! paper prints its fitted speed curves (Sec. 4.2).
 
 use super::SpeedError;
+use crate::rule::{ensure, positive};
 
 /// How far below zero a polynomial may dip before it is an error, rpm.
 ///
@@ -81,24 +82,17 @@ impl Polynomial {
         span_s: f64,
         below_zero: BelowZero,
     ) -> Result<Self, SpeedError> {
-        if coefficients_rpm.is_empty() {
-            return Err(SpeedError::Invalid {
-                field: "coefficients_rpm",
-                rule: "needs at least one coefficient".into(),
-            });
-        }
-        if coefficients_rpm.iter().any(|c| !c.is_finite()) {
-            return Err(SpeedError::Invalid {
-                field: "coefficients_rpm",
-                rule: "must all be finite numbers".into(),
-            });
-        }
-        if !(span_s.is_finite() && span_s > 0.0) {
-            return Err(SpeedError::Invalid {
-                field: "duration_s",
-                rule: "must be positive".into(),
-            });
-        }
+        ensure(
+            !coefficients_rpm.is_empty(),
+            "coefficients_rpm",
+            "needs at least one coefficient",
+        )?;
+        ensure(
+            coefficients_rpm.iter().all(|c| c.is_finite()),
+            "coefficients_rpm",
+            "must all be finite numbers",
+        )?;
+        ensure(positive(span_s), "duration_s", "must be positive")?;
         let n = coefficients_rpm.len();
         let mut antiderivative: Vec<f64> = coefficients_rpm
             .iter()

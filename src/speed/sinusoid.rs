@@ -1,6 +1,7 @@
 //! Sinusoidal speed oscillation: ω(t) = mean + amplitude · sin(2π f t + φ).
 
 use super::trig::sin_cos;
+use crate::rule::{ensure, positive};
 
 use super::SpeedError;
 
@@ -25,25 +26,18 @@ impl Sinusoid {
         frequency_hz: f64,
         phase_rad: f64,
     ) -> Result<Self, SpeedError> {
-        let invalid = |field, rule: &str| SpeedError::Invalid {
-            field,
-            rule: rule.into(),
-        };
-        if !(mean_rpm.is_finite() && mean_rpm > 0.0) {
-            return Err(invalid("mean_rpm", "must be positive"));
-        }
-        if !(amplitude_rpm.is_finite() && (0.0..=mean_rpm).contains(&amplitude_rpm)) {
-            return Err(invalid(
-                "amplitude_rpm",
-                "must be between 0 and mean_rpm (the shaft may not reverse)",
-            ));
-        }
-        if !(frequency_hz.is_finite() && frequency_hz > 0.0) {
-            return Err(invalid("frequency_hz", "must be positive"));
-        }
-        if !phase_rad.is_finite() {
-            return Err(invalid("phase_rad", "must be a finite number"));
-        }
+        ensure(positive(mean_rpm), "mean_rpm", "must be positive")?;
+        ensure(
+            amplitude_rpm.is_finite() && (0.0..=mean_rpm).contains(&amplitude_rpm),
+            "amplitude_rpm",
+            "must be between 0 and mean_rpm (the shaft may not reverse)",
+        )?;
+        ensure(positive(frequency_hz), "frequency_hz", "must be positive")?;
+        ensure(
+            phase_rad.is_finite(),
+            "phase_rad",
+            "must be a finite number",
+        )?;
         Ok(Self {
             mean_rpm,
             amplitude_rpm,

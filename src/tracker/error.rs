@@ -1,3 +1,12 @@
+impl From<crate::rule::Broken> for TrackerError {
+    fn from(b: crate::rule::Broken) -> Self {
+        TrackerError::InvalidOption {
+            field: b.field,
+            rule: b.rule,
+        }
+    }
+}
+
 /// Why a speed could not be tracked or fitted.
 #[derive(Debug, thiserror::Error)]
 pub enum TrackerError {

@@ -11,6 +11,7 @@
 //! - K. R. Fyfe, E. D. S. Munck, *Analysis of computed order tracking*, MSSP
 //!   11 (1997) 187–205 (tacho pulse timing and its interpolation error).
 
+use crate::rule::{ensure, positive};
 use crate::speed::{SpeedProfile, Tabulated};
 
 use super::TrackerError;
@@ -56,18 +57,12 @@ pub fn tacho_speed(
     fs_hz: f64,
     pulses_per_rev: f64,
 ) -> Result<TachoSpeed, TrackerError> {
-    if !(fs_hz.is_finite() && fs_hz > 0.0) {
-        return Err(TrackerError::InvalidOption {
-            field: "fs_hz",
-            rule: "must be a positive number".into(),
-        });
-    }
-    if !(pulses_per_rev.is_finite() && pulses_per_rev > 0.0) {
-        return Err(TrackerError::InvalidOption {
-            field: "pulses_per_rev",
-            rule: "must be a positive number".into(),
-        });
-    }
+    ensure(positive(fs_hz), "fs_hz", "must be a positive number")?;
+    ensure(
+        positive(pulses_per_rev),
+        "pulses_per_rev",
+        "must be a positive number",
+    )?;
     if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
         return Err(TrackerError::NonFinite { index });
     }

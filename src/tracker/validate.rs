@@ -2,6 +2,7 @@
 //! work.
 
 use super::{fit, TrackerError, TrackerOptions};
+use crate::rule::{ensure, positive};
 
 /// Shortest record, s: a few frames at the shortest hop.
 const MIN_DURATION_S: f64 = 0.25;
@@ -12,33 +13,33 @@ pub(crate) fn validate(
     fs_hz: f64,
     opts: &TrackerOptions,
 ) -> Result<(), TrackerError> {
-    let bad = |field, rule: &str| {
-        Err(TrackerError::InvalidOption {
-            field,
-            rule: rule.to_string(),
-        })
-    };
-    if !(fs_hz.is_finite() && fs_hz > 0.0) {
-        return bad("fs_hz", "must be a positive number");
-    }
-    if !(opts.min_rpm.is_finite() && opts.min_rpm > 0.0) {
-        return bad("min_rpm", "must be positive");
-    }
-    if !(opts.max_rpm.is_finite() && opts.max_rpm > opts.min_rpm * 1.5) {
-        return bad("max_rpm", "must exceed 1.5 × min_rpm");
-    }
-    if !(opts.max_accel_rpm_per_s.is_finite() && opts.max_accel_rpm_per_s > 0.0) {
-        return bad("max_accel_rpm_per_s", "must be positive");
-    }
-    if !(opts.window_revolutions.is_finite() && opts.window_revolutions >= 1.0) {
-        return bad("window_revolutions", "must be at least 1");
-    }
-    if !(opts.hop_s.is_finite() && opts.hop_s > 0.0 && opts.hop_s <= 1.0) {
-        return bad("hop_s", "must be in (0, 1] s");
-    }
-    if !(opts.output_rate_hz.is_finite() && opts.output_rate_hz >= 1.0) {
-        return bad("output_rate_hz", "must be at least 1 Hz");
-    }
+    ensure(positive(fs_hz), "fs_hz", "must be a positive number")?;
+    ensure(positive(opts.min_rpm), "min_rpm", "must be positive")?;
+    ensure(
+        opts.max_rpm.is_finite() && opts.max_rpm > opts.min_rpm * 1.5,
+        "max_rpm",
+        "must exceed 1.5 × min_rpm",
+    )?;
+    ensure(
+        positive(opts.max_accel_rpm_per_s),
+        "max_accel_rpm_per_s",
+        "must be positive",
+    )?;
+    ensure(
+        opts.window_revolutions.is_finite() && opts.window_revolutions >= 1.0,
+        "window_revolutions",
+        "must be at least 1",
+    )?;
+    ensure(
+        positive(opts.hop_s) && opts.hop_s <= 1.0,
+        "hop_s",
+        "must be in (0, 1] s",
+    )?;
+    ensure(
+        opts.output_rate_hz.is_finite() && opts.output_rate_hz >= 1.0,
+        "output_rate_hz",
+        "must be at least 1 Hz",
+    )?;
     // Refused here, before the work, not as a warning after it: the fit
     // is what the caller asked for.
     if let Some(degree) = opts.fit_degree {
