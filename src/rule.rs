@@ -3,7 +3,8 @@
 //! context (`speed profile: `mean_rpm` must be positive`).
 
 /// A field and the rule its value breaks.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("`{field}` {rule}")]
 pub struct Broken {
     /// The field, as the caller's parameter struct or file names it.
     pub field: &'static str,

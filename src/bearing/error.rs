@@ -1,20 +1,11 @@
 use std::path::PathBuf;
 
-impl From<crate::rule::Broken> for BearingError {
-    fn from(b: crate::rule::Broken) -> Self {
-        BearingError::InvalidGeometry {
-            field: b.field,
-            rule: b.rule,
-        }
-    }
-}
-
 /// Why a bearing could not be built from a preset name or a bearing file.
 #[derive(Debug, thiserror::Error)]
 pub enum BearingError {
     /// The geometry breaks a physical rule; `field` is the bearing-file key.
-    #[error("bearing geometry: `{field}` {rule}")]
-    InvalidGeometry { field: &'static str, rule: String },
+    #[error("bearing geometry: {0}")]
+    InvalidGeometry(#[from] crate::rule::Broken),
     /// `--bearing` was neither a preset name nor an existing file.
     #[error("unknown bearing `{name}`: not a preset ({known}) and no such file")]
     Unknown { name: String, known: String },

@@ -1,20 +1,11 @@
 use std::path::PathBuf;
 
-impl From<crate::rule::Broken> for SpeedError {
-    fn from(b: crate::rule::Broken) -> Self {
-        SpeedError::Invalid {
-            field: b.field,
-            rule: b.rule,
-        }
-    }
-}
-
 /// Why a speed profile could not be built.
 #[derive(Debug, thiserror::Error)]
 pub enum SpeedError {
     /// A parameter of the profile breaks a rule.
-    #[error("speed profile: `{field}` {rule}")]
-    Invalid { field: &'static str, rule: String },
+    #[error("speed profile: {0}")]
+    Invalid(#[from] crate::rule::Broken),
     /// The profile goes below zero speed inside the simulated span.
     #[error("speed profile: speed is negative ({speed_rpm:.4} rpm) at t = {time_s:.4} s; reversing shafts are not modelled")]
     Negative { time_s: f64, speed_rpm: f64 },

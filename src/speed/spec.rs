@@ -1,6 +1,7 @@
 //! A speed profile as written by a user: `--speed` text or a case file's
 //! `[speed]` table. [`SpeedSpec::build`] validates it into a [`SpeedProfile`].
 
+use crate::rule::ensure;
 use std::path::PathBuf;
 
 use super::{
@@ -110,12 +111,11 @@ impl SpeedSpec {
             SpeedSpec::Eq25 => SpeedProfile::Eq25(Eq25::new(Eq25Variant::Literal)),
             SpeedSpec::Eq25Continuous => SpeedProfile::Eq25(Eq25::new(Eq25Variant::Continuous)),
             SpeedSpec::Constant { speed_rpm } => {
-                if !speed_rpm.is_finite() {
-                    return Err(SpeedError::Invalid {
-                        field: "speed_rpm",
-                        rule: "must be a finite number".into(),
-                    });
-                }
+                ensure(
+                    speed_rpm.is_finite(),
+                    "speed_rpm",
+                    "must be a finite number",
+                )?;
                 if *speed_rpm < 0.0 {
                     return Err(SpeedError::Negative {
                         time_s: 0.0,

@@ -7,6 +7,7 @@
 //! integrates each cubic in closed form. Before the first row the first speed
 //! is held, after the last row the last.
 
+use crate::rule::{ensure, positive, Broken};
 use std::path::Path;
 
 use super::SpeedError;
@@ -32,7 +33,7 @@ impl Tabulated {
     /// Builds the interpolant; `time_s` must increase strictly, speeds be
     /// finite and non-negative, and there must be at least two rows.
     pub fn new(time_s: Vec<f64>, speed_rpm: Vec<f64>) -> Result<Self, SpeedError> {
-        let invalid = |field, rule: String| SpeedError::Invalid { field, rule };
+        let invalid = |field, rule: String| SpeedError::Invalid(Broken { field, rule });
         if time_s.len() != speed_rpm.len() {
             return Err(invalid("speed_rpm", "needs one value per time".into()));
         }
@@ -148,12 +149,11 @@ impl Tabulated {
     /// time, which for a ramp is exact and for a noisy channel averages the
     /// noise rather than aliasing it.
     pub fn from_channel(speed_rpm: &[f64], fs_hz: f64) -> Result<Self, SpeedError> {
-        if !(fs_hz.is_finite() && fs_hz > 0.0) {
-            return Err(SpeedError::Invalid {
-                field: "fs_hz",
-                rule: format!("is {fs_hz}; must be positive"),
-            });
-        }
+        ensure(
+            positive(fs_hz),
+            "fs_hz",
+            &format!("is {fs_hz}; must be positive"),
+        )?;
         let block = ((fs_hz / CHANNEL_ROW_RATE_HZ).round() as usize).max(1);
         let (mut times, mut speeds) = (Vec::new(), Vec::new());
         for (k, chunk) in speed_rpm.chunks(block).enumerate() {

@@ -1,18 +1,9 @@
-impl From<crate::rule::Broken> for TrackerError {
-    fn from(b: crate::rule::Broken) -> Self {
-        TrackerError::InvalidOption {
-            field: b.field,
-            rule: b.rule,
-        }
-    }
-}
-
 /// Why a speed could not be tracked or fitted.
 #[derive(Debug, thiserror::Error)]
 pub enum TrackerError {
     /// An option breaks a rule.
-    #[error("speed tracker: `{field}` {rule}")]
-    InvalidOption { field: &'static str, rule: String },
+    #[error("speed tracker: {0}")]
+    InvalidOption(#[from] crate::rule::Broken),
     /// The signal holds a NaN or infinity.
     #[error("speed tracker: sample {index} is not a finite number")]
     NonFinite { index: usize },

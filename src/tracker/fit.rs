@@ -6,6 +6,7 @@
 //! by SVD in the scaled variable u = (t − c)/h ∈ [−1, 1] and only then
 //! expanded into powers of t.
 
+use crate::rule::ensure;
 use nalgebra::{DMatrix, DVector};
 
 use super::{RowFlag, SpeedTrack, TrackerError};
@@ -17,13 +18,11 @@ pub const MAX_DEGREE: usize = 8;
 /// The rule on a fit's degree: at most [`MAX_DEGREE`]. Checked by the
 /// fit, and by the tracker before it starts when a fit is asked for.
 pub(crate) fn check_degree(degree: usize) -> Result<(), TrackerError> {
-    if degree > MAX_DEGREE {
-        return Err(TrackerError::InvalidOption {
-            field: "fit_degree",
-            rule: format!("must be at most {MAX_DEGREE}"),
-        });
-    }
-    Ok(())
+    Ok(ensure(
+        degree <= MAX_DEGREE,
+        "fit_degree",
+        &format!("must be at most {MAX_DEGREE}"),
+    )?)
 }
 
 /// A fitted polynomial speed curve.
