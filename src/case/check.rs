@@ -62,13 +62,10 @@ pub struct LineCheck {
     /// `[analysis] search_window`); at least 3 × `bound`, so that a value
     /// outside the bound can be found. The spectrum's resolution (3 bins)
     /// only widens it.
-    #[serde(default)]
     pub window: Option<f64>,
     /// Speed source whose analysis is read (default: the case's first).
-    #[serde(default)]
     pub speed: Option<SpeedSource>,
     /// Why this family and harmonic (shown in the report).
-    #[serde(default)]
     pub note: Option<String>,
 }
 
@@ -127,7 +124,6 @@ pub enum Check {
         #[serde(with = "crate::bearing::or_none")]
         expected: Option<Family>,
         /// Speed source whose analysis is read (default: the case's first).
-        #[serde(default)]
         speed: Option<SpeedSource>,
     },
     /// The speed estimated from the vibration is within `bound` of the

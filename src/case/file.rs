@@ -63,28 +63,23 @@ pub struct AnalysisSpec {
     #[serde(default)]
     pub method: OrderMethod,
     /// Fixed demodulation band, Hz (default: chosen by the kurtogram).
-    #[serde(default)]
     pub band_hz: Option<[f64; 2]>,
     /// Degree of the polynomial fitted to an estimated speed (the paper: 4).
-    #[serde(default)]
     pub fit_degree: Option<usize>,
     /// The paper's re-simulation loop.
     #[serde(default)]
     pub refit: Refit,
     /// Half-width of the order and absence checks' search windows,
     /// relative to k × theory (a check's own `window` overrides it).
-    #[serde(default)]
     pub search_window: Option<f64>,
     /// The verdict's level gate from a healthy control run in the same
     /// replication: a fault is named only when the band level exceeds the
     /// control's level in the same band by `margin_db`. Peak positions
     /// alone cannot tell a fault from health (`docs/paper-notes.md`, "A healthy bearing shows BPFO too");
     /// level can.
-    #[serde(default)]
     pub healthy_control: Option<HealthyControl>,
     /// A fixed level gate, m/s² of band RMS, for cases without a healthy
     /// control (the case file says how it was derived).
-    #[serde(default)]
     pub healthy_band_rms_m_s2: Option<f64>,
 }
 
@@ -152,7 +147,6 @@ pub struct Case {
     #[serde(default)]
     pub kind: CaseKind,
     /// What the reader should know (shown in the report).
-    #[serde(default)]
     pub notes: Option<String>,
     /// The base simulation.
     pub simulation: SimulationSpec,

@@ -80,7 +80,6 @@ pub struct SimulationSpec {
     #[serde(default)]
     pub fault_bearing: Side,
     /// Fault centre angle, degrees (default: centre of the load zone).
-    #[serde(default)]
     pub fault_angle_deg: Option<f64>,
     /// Shaft speed profile.
     pub speed: SpeedSpec,
@@ -93,7 +92,6 @@ pub struct SimulationSpec {
     #[serde(default = "default_integrator")]
     pub integrator: Method,
     /// Optional measurement noise.
-    #[serde(default)]
     pub noise: Option<NoiseSpec>,
     /// Seed of every random draw (noise).
     #[serde(default)]

@@ -65,7 +65,6 @@ pub enum Method {
         /// Largest step, s.
         max_step_s: f64,
         /// First step, s; `None` picks one from the initial derivatives.
-        #[serde(default)]
         initial_step_s: Option<f64>,
         /// Smallest step, s, below which the run fails with a step-size
         /// underflow; 0 means only the round-off limit (16 ε |t|) applies.

@@ -39,7 +39,6 @@ pub struct ImpulseTrain {
     /// Speed at which the amplitude is `amplitude`, rpm.
     pub reference_rpm: f64,
     /// Optional amplitude modulation locked to the shaft angle.
-    #[serde(default)]
     pub modulation: Option<Modulation>,
 }
 
