@@ -9,8 +9,8 @@ use std::path::PathBuf;
 pub enum ModelError {
     /// A model parameter breaks a rule; `field` is the bearing-file key
     /// (`table.key`, in the file's units).
-    #[error("model parameter `{field}` {rule}")]
-    InvalidParameter { field: &'static str, rule: String },
+    #[error("model parameter {0}")]
+    InvalidParameter(#[from] crate::rule::Broken),
     /// The fault breaks a rule; `field` is the simulation key that sets it
     /// (`fault_size_mm`, `fault_angle_deg`).
     #[error("fault: `{field}` {rule}")]

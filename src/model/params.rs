@@ -9,6 +9,7 @@
 
 use crate::bearing::file::{ContactTable, LoadTable, ResonatorTable, RingsTable, ShaftTable};
 use crate::bearing::{Bearing, BearingFile, Geometry, Preset};
+use crate::rule::{self, ensure, Broken};
 
 use super::ModelError;
 
@@ -100,33 +101,20 @@ pub struct ModelParams {
     pub load: LoadParams,
 }
 
-fn invalid(field: &'static str, rule: impl Into<String>) -> ModelError {
-    ModelError::InvalidParameter {
+fn positive(value: f64, field: &'static str) -> Result<(), Broken> {
+    ensure(
+        rule::positive(value),
         field,
-        rule: rule.into(),
-    }
+        &format!("must be a positive number (got {value})"),
+    )
 }
 
-fn positive(value: f64, field: &'static str) -> Result<(), ModelError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(
-            field,
-            format!("must be a positive number (got {value})"),
-        ))
-    }
-}
-
-fn non_negative(value: f64, field: &'static str) -> Result<(), ModelError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(
-            field,
-            format!("must be zero or positive (got {value})"),
-        ))
-    }
+fn non_negative(value: f64, field: &'static str) -> Result<(), Broken> {
+    ensure(
+        value.is_finite() && value >= 0.0,
+        field,
+        &format!("must be zero or positive (got {value})"),
+    )
 }
 
 impl ModelParams {
@@ -146,12 +134,11 @@ impl ModelParams {
             g.pitch_diameter_m,
             g.contact_angle_rad,
         )?;
-        if g.rollers > MAX_ROLLERS {
-            return Err(invalid(
-                "geometry.rollers",
-                format!("must be at most {MAX_ROLLERS} (got {})", g.rollers),
-            ));
-        }
+        ensure(
+            g.rollers <= MAX_ROLLERS,
+            "geometry.rollers",
+            &format!("must be at most {MAX_ROLLERS} (got {})", g.rollers),
+        )?;
         let r = &self.rings;
         positive(r.inner_ring_mass_kg, "rings.inner_ring_mass_kg")?;
         positive(r.inner_ring_radius_m, "rings.inner_ring_radius_mm")?;
@@ -174,21 +161,19 @@ impl ModelParams {
             r.outer_ring_damping_n_s_per_m,
             "rings.outer_ring_damping_n_s_per_m",
         )?;
-        if r.inner_ring_radius_m >= r.outer_ring_radius_m {
-            return Err(invalid(
-                "rings.inner_ring_radius_mm",
-                "must be smaller than outer_ring_radius_mm",
-            ));
-        }
+        ensure(
+            r.inner_ring_radius_m < r.outer_ring_radius_m,
+            "rings.inner_ring_radius_mm",
+            "must be smaller than outer_ring_radius_mm",
+        )?;
         // Slack for mm → m rounding when r_g is given as exactly d/2.
         const SECTION_RADIUS_REL_SLACK: f64 = 1e-12;
-        if r.roller_section_radius_m > 0.5 * g.roller_diameter_m * (1.0 + SECTION_RADIUS_REL_SLACK)
-        {
-            return Err(invalid(
-                "rings.roller_section_radius_mm",
-                "must not exceed the roller radius (geometry.roller_diameter_mm / 2)",
-            ));
-        }
+        ensure(
+            r.roller_section_radius_m
+                <= 0.5 * g.roller_diameter_m * (1.0 + SECTION_RADIUS_REL_SLACK),
+            "rings.roller_section_radius_mm",
+            "must not exceed the roller radius (geometry.roller_diameter_mm / 2)",
+        )?;
         let s = &self.shaft;
         positive(s.shaft_mass_kg, "shaft.shaft_mass_kg")?;
         positive(s.shaft_stiffness_n_per_m, "shaft.shaft_stiffness_n_per_m")?;
@@ -211,12 +196,11 @@ impl ModelParams {
         )?;
         non_negative(c.radial_clearance_m, "contact.radial_clearance_mm")?;
         non_negative(c.half_cone_angle_rad, "contact.half_cone_angle_deg")?;
-        if g.contact_angle_rad + c.half_cone_angle_rad >= std::f64::consts::FRAC_PI_2 {
-            return Err(invalid(
-                "contact.half_cone_angle_deg",
-                "plus geometry.contact_angle_deg must stay below 90 degrees",
-            ));
-        }
+        ensure(
+            g.contact_angle_rad + c.half_cone_angle_rad < std::f64::consts::FRAC_PI_2,
+            "contact.half_cone_angle_deg",
+            "plus geometry.contact_angle_deg must stay below 90 degrees",
+        )?;
         let l = &self.load;
         non_negative(l.axle_load_n, "load.axle_load_n")?;
         non_negative(l.gravity_m_per_s2, "load.gravity_m_per_s2")?;
