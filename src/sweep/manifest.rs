@@ -151,7 +151,7 @@ pub fn merge(
     let timing_rows: Vec<Vec<String>> = logs
         .iter()
         .map(|l| {
-            vec![
+            let mut row = vec![
                 l.task_index.to_string(),
                 l.task_id.clone(),
                 l.outcome.clone(),
@@ -160,15 +160,22 @@ pub fn merge(
                 l.shard.clone(),
                 l.slurm_job.clone().unwrap_or_default(),
                 format!("{:.3}", l.started_unix_s),
-                l.wall_s.to_string(),
-                l.cpu_s.to_string(),
-                l.simulation_cpu_s.to_string(),
-                l.checksum_cpu_s.to_string(),
-                l.analysis_cpu_s.to_string(),
-                l.bytes.to_string(),
-                l.solver_steps.to_string(),
-                l.samples.to_string(),
-            ]
+            ];
+            // The times and counts, each as Rust writes the number.
+            let seconds = [
+                l.wall_s,
+                l.cpu_s,
+                l.simulation_cpu_s,
+                l.checksum_cpu_s,
+                l.analysis_cpu_s,
+            ];
+            row.extend(seconds.iter().map(f64::to_string));
+            row.extend(
+                [l.bytes, l.solver_steps, l.samples]
+                    .iter()
+                    .map(u64::to_string),
+            );
+            row
         })
         .collect();
     write_csv(&layout.timings(), &TIMING_COLUMNS, &timing_rows)?;

@@ -107,6 +107,18 @@ pub fn write_report(
         .iter()
         .filter_map(|(_, t)| t.speed_rel_rms)
         .collect();
+    let verdicts = match orders.len() {
+        0 => "—".to_string(),
+        n => format!("{correct} of {n} ({:.0} %)", percent(correct, n)),
+    };
+    let tracker = match tracked.len() {
+        0 => "off".to_string(),
+        n => format!(
+            "{} of {n} records with a confident track; median speed error {}",
+            errors.len(),
+            median(&mut errors).map_or_else(|| "—".into(), |m| format!("{:.2} %", 100.0 * m))
+        ),
+    };
     let summary = [
         ("tasks", sweep.tasks.len().to_string()),
         (
@@ -119,32 +131,8 @@ pub fn write_report(
             ),
         ),
         ("order analysis", analysis.orders.name().into()),
-        (
-            "verdicts correct",
-            if orders.is_empty() {
-                "—".into()
-            } else {
-                format!(
-                    "{correct} of {} ({:.0} %)",
-                    orders.len(),
-                    percent(correct, orders.len())
-                )
-            },
-        ),
-        (
-            "tracker",
-            if tracked.is_empty() {
-                "off".into()
-            } else {
-                format!(
-                    "{} of {} records with a confident track; median speed error {}",
-                    errors.len(),
-                    tracked.len(),
-                    median(&mut errors)
-                        .map_or_else(|| "—".into(), |m| format!("{:.2} %", 100.0 * m))
-                )
-            },
-        ),
+        ("verdicts correct", verdicts),
+        ("tracker", tracker),
     ];
     let rows: Vec<(&str, &str)> = summary.iter().map(|(k, v)| (*k, v.as_str())).collect();
     page.key_values(&rows);
