@@ -12,8 +12,14 @@ pub struct Broken {
     pub rule: String,
 }
 
-/// `Ok` when `holds`, else `field` breaking `rule`.
-pub fn ensure(holds: bool, field: &'static str, rule: &str) -> Result<(), Broken> {
+/// `Ok` when `holds`, else `field` breaking `rule`. The rule is written out
+/// only when broken: pass `format_args!(…)` for a worded one, so a check
+/// that holds allocates nothing.
+pub fn ensure(
+    holds: bool,
+    field: &'static str,
+    rule: impl std::fmt::Display,
+) -> Result<(), Broken> {
     if holds {
         Ok(())
     } else {

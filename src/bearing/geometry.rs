@@ -57,7 +57,7 @@ impl Geometry {
         ensure(
             roller_diameter_m <= spacing_m,
             "rollers",
-            &format!(
+            format_args!(
                 "{rollers} rollers of {:.3} mm do not fit on a {:.3} mm pitch circle",
                 roller_diameter_m * 1e3,
                 pitch_diameter_m * 1e3

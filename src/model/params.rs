@@ -105,7 +105,7 @@ fn positive(value: f64, field: &'static str) -> Result<(), Broken> {
     ensure(
         rule::positive(value),
         field,
-        &format!("must be a positive number (got {value})"),
+        format_args!("must be a positive number (got {value})"),
     )
 }
 
@@ -113,7 +113,7 @@ fn non_negative(value: f64, field: &'static str) -> Result<(), Broken> {
     ensure(
         value.is_finite() && value >= 0.0,
         field,
-        &format!("must be zero or positive (got {value})"),
+        format_args!("must be zero or positive (got {value})"),
     )
 }
 
@@ -137,7 +137,7 @@ impl ModelParams {
         ensure(
             g.rollers <= MAX_ROLLERS,
             "geometry.rollers",
-            &format!("must be at most {MAX_ROLLERS} (got {})", g.rollers),
+            format_args!("must be at most {MAX_ROLLERS} (got {})", g.rollers),
         )?;
         let r = &self.rings;
         positive(r.inner_ring_mass_kg, "rings.inner_ring_mass_kg")?;

@@ -152,7 +152,7 @@ impl Tabulated {
         ensure(
             positive(fs_hz),
             "fs_hz",
-            &format!("is {fs_hz}; must be positive"),
+            format_args!("is {fs_hz}; must be positive"),
         )?;
         let block = ((fs_hz / CHANNEL_ROW_RATE_HZ).round() as usize).max(1);
         let (mut times, mut speeds) = (Vec::new(), Vec::new());

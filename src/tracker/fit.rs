@@ -21,7 +21,7 @@ pub(crate) fn check_degree(degree: usize) -> Result<(), TrackerError> {
     Ok(ensure(
         degree <= MAX_DEGREE,
         "fit_degree",
-        &format!("must be at most {MAX_DEGREE}"),
+        format_args!("must be at most {MAX_DEGREE}"),
     )?)
 }
 
