@@ -1,6 +1,8 @@
 //! `axlebox analyze` as a black box: a synthetic WAV written here, the JSON
 //! shape it documents, and one-line errors for bad input.
 
+use std::path::Path;
+
 use assert_cmd::Command;
 use axlebox::bearing::Preset;
 use axlebox::speed::SpeedProfile;
@@ -11,7 +13,7 @@ const FS_HZ: u32 = 25_600;
 const RPM: f64 = 1_500.0;
 
 /// An outer-race fault of the CWRU bearing at constant speed, 0 dB SNR.
-fn write_wav(dir: &std::path::Path) -> std::path::PathBuf {
+fn write_wav(dir: &Path) -> std::path::PathBuf {
     let bpfo = Preset::Skf6205.geometry().orders().bpfo;
     let spec = SynthSpec {
         fs_hz: FS_HZ as f64,
@@ -110,51 +112,26 @@ fn json_has_the_documented_shape() {
 fn bad_input_fails_with_one_line() {
     let dir = tempfile::tempdir().unwrap();
     let wav = write_wav(dir.path());
-    let cases: Vec<Vec<String>> = vec![
-        vec![
-            "analyze".into(),
-            dir.path().join("missing.wav").display().to_string(),
+    let missing = dir.path().join("missing.wav");
+    // analyze of `input` with bearing and speed, plus `extra`.
+    let args = |input: &Path, bearing: &str, speed_rpm: &str, extra: &[&str]| -> Vec<String> {
+        let mut v = vec![
+            "analyze".to_string(),
+            input.display().to_string(),
             "--bearing".into(),
-            "skf-6205".into(),
+            bearing.into(),
             "--speed-rpm".into(),
-            "1500".into(),
-        ],
-        vec![
-            "analyze".into(),
-            wav.display().to_string(),
-            "--bearing".into(),
-            "nope".into(),
-            "--speed-rpm".into(),
-            "1500".into(),
-        ],
-        vec![
-            "analyze".into(),
-            wav.display().to_string(),
-            "--bearing".into(),
-            "skf-6205".into(),
-            "--speed-rpm".into(),
-            "1500".into(),
-            "--band-hz".into(),
-            "4000,2000".into(),
-        ],
-        vec![
-            "analyze".into(),
-            wav.display().to_string(),
-            "--bearing".into(),
-            "skf-6205".into(),
-            "--speed-rpm".into(),
-            "1500".into(),
-            "--band-hz".into(),
-            "abc".into(),
-        ],
-        vec![
-            "analyze".into(),
-            wav.display().to_string(),
-            "--bearing".into(),
-            "skf-6205".into(),
-            "--speed-rpm".into(),
-            "-5".into(),
-        ],
+            speed_rpm.into(),
+        ];
+        v.extend(extra.iter().map(|s| s.to_string()));
+        v
+    };
+    let cases = [
+        args(&missing, "skf-6205", "1500", &[]),
+        args(&wav, "nope", "1500", &[]),
+        args(&wav, "skf-6205", "1500", &["--band-hz", "4000,2000"]),
+        args(&wav, "skf-6205", "1500", &["--band-hz", "abc"]),
+        args(&wav, "skf-6205", "-5", &[]),
     ];
     for args in cases {
         let out = Command::cargo_bin("axlebox")
@@ -177,7 +154,7 @@ fn a_refused_reading_option_names_its_flag() {
     let wav = write_wav(dir.path());
     let csv = dir.path().join("headerless.csv");
     std::fs::write(&csv, "1\n2\n3\n").unwrap();
-    let cases: [(&std::path::Path, &[&str], &str); 3] = [
+    let cases: [(&Path, &[&str], &str); 3] = [
         (&csv, &[], "sample rate unknown: "),
         (
             &wav,
