@@ -267,8 +267,27 @@ fn simulate_is_deterministic_and_leaves_nothing_on_bad_input() {
     assert_eq!(leftovers.len(), 4, "{leftovers:?}");
 }
 
-/// The `integrator` table of a simulation's sidecar.
-fn sidecar_integrator(record: &std::path::Path) -> serde_json::Value {
+/// A 10 ms simulation at 64 kHz (quick), before any extra flags.
+const SHORT_SIMULATE: [&str; 6] = [
+    "simulate",
+    "--quiet",
+    "--duration-s",
+    "0.01",
+    "--fs-hz",
+    "64000",
+];
+
+/// Runs a short simulation with `extra` flags into `dir/name` and returns
+/// the `integrator` table of its sidecar.
+fn integrator_of(dir: &std::path::Path, name: &str, extra: &[&str]) -> serde_json::Value {
+    let record = dir.join(name);
+    axlebox()
+        .args(SHORT_SIMULATE)
+        .args(extra)
+        .arg("--out")
+        .arg(&record)
+        .assert()
+        .success();
     let sidecar: serde_json::Value =
         serde_json::from_slice(&std::fs::read(record.with_extension("json")).unwrap()).unwrap();
     sidecar["simulation"]["integrator"].clone()
@@ -277,48 +296,20 @@ fn sidecar_integrator(record: &std::path::Path) -> serde_json::Value {
 #[test]
 fn simulate_takes_the_cases_integrator_by_default_and_refuses_the_other_ones_flags() {
     let dir = tempfile::tempdir().unwrap();
-    let short = [
-        "simulate",
-        "--quiet",
-        "--duration-s",
-        "0.01",
-        "--fs-hz",
-        "64000",
-    ];
     // Bare: the cases' Dormand–Prince.
-    let bare = dir.path().join("bare.wav");
-    axlebox()
-        .args(short)
-        .arg("--out")
-        .arg(&bare)
-        .assert()
-        .success();
-    let method = sidecar_integrator(&bare);
+    let method = integrator_of(dir.path(), "bare.wav", &[]);
     assert_eq!(method["method"], "dormand-prince", "{method}");
     assert_eq!(method["rtol"], 3e-4, "{method}");
     assert_eq!(method["atol"], 1e-12, "{method}");
     assert_eq!(method["max_step_s"], 2e-5, "{method}");
     // A case file's integrator is kept, and its own flag overrides it.
-    let case = dir.path().join("case.wav");
-    axlebox()
-        .args(short)
-        .args(["--case", "cases/eq25-outer.toml", "--rtol", "1e-5", "--out"])
-        .arg(&case)
-        .assert()
-        .success();
-    let method = sidecar_integrator(&case);
+    let case = ["--case", "cases/eq25-outer.toml", "--rtol", "1e-5"];
+    let method = integrator_of(dir.path(), "case.wav", &case);
     assert_eq!(method["method"], "dormand-prince", "{method}");
     assert_eq!(method["rtol"], 1e-5, "{method}");
     assert_eq!(method["max_step_s"], 2e-5, "{method}");
     // --integrator picks the method, with its own defaults.
-    let rk4 = dir.path().join("rk4.wav");
-    axlebox()
-        .args(short)
-        .args(["--integrator", "rk4", "--out"])
-        .arg(&rk4)
-        .assert()
-        .success();
-    let method = sidecar_integrator(&rk4);
+    let method = integrator_of(dir.path(), "rk4.wav", &["--integrator", "rk4"]);
     assert_eq!(method["method"], "rk4", "{method}");
     assert_eq!(method["step_s"], 1.0 / 512_000.0, "{method}");
     // The other method's flag is an error, not silently dropped.
@@ -329,7 +320,7 @@ fn simulate_takes_the_cases_integrator_by_default_and_refuses_the_other_ones_fla
         (&["--step-s", "1e-6"][..], "--step-s"),
     ] {
         let assert = axlebox()
-            .args(short)
+            .args(SHORT_SIMULATE)
             .args(extra)
             .arg("--out")
             .arg(&bad)
